@@ -31,6 +31,7 @@ add_library(glint_core STATIC
   src/stl_check.cpp
   src/subdivision.cpp
   src/surface.cpp
+  src/surface_pick.cpp
   src/text_scan.cpp
   src/toon_ramp.cpp
 )

@@ -19,6 +19,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(glint_render STATIC
+  src/camera_navigation.cpp
   src/camera_setup.cpp
   src/display.cpp
   src/highlight_textures.cpp

@@ -16,7 +16,7 @@ glint_target_defaults(glint_render_tests)
 vtk_module_autoinit(TARGETS glint_render_tests MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(glint_render_tests PROPERTIES LABELS render TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
-add_executable(glint_render_unit_tests test_render_core.cpp)
+add_executable(glint_render_unit_tests test_camera_navigation.cpp test_render_core.cpp)
 target_link_libraries(glint_render_unit_tests PRIVATE glint_render_test_support GTest::gtest_main)
 glint_target_defaults(glint_render_unit_tests)
 vtk_module_autoinit(TARGETS glint_render_unit_tests MODULES ${VTK_LIBRARIES})

@@ -19,6 +19,7 @@ add_executable(glint_unit_tests
   test_normals.cpp
   test_projector.cpp
   test_sidecar.cpp
+  test_surface_pick.cpp
   test_topology.cpp
 )
 target_link_libraries(glint_unit_tests PRIVATE glint_test_support GTest::gtest_main)
