@@ -34,6 +34,7 @@ if(NOT GLINT_CORE_ONLY)
     FiltersHybrid IOImage ImagingCore
     RenderingCore RenderingOpenGL2 RenderingUI)
   add_subdirectory(core/render)
+  add_subdirectory(ui)
 endif()
 add_subdirectory(app)
 

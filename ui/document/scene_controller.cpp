@@ -1,0 +1,125 @@
+#include "document/scene_controller.hpp"
+
+#include <stdexcept>
+
+#include <vtkRenderer.h>
+
+#include "document/studio_document.hpp"
+
+namespace glint::ui {
+
+SceneController::SceneController(StudioDocument& document, QObject* parent)
+    : QObject(parent), document_(document), renderer_(std::make_unique<ToonRenderer>()) {
+  connect(&document_, &StudioDocument::model_replaced, this, &SceneController::model_replaced);
+  connect(&document_, &StudioDocument::changed, this, &SceneController::document_changed);
+  connect(&document_, &StudioDocument::texture_changed, this, [this] { Q_EMIT needs_render(); });
+  if (document_.has_model()) model_replaced();
+}
+
+SceneController::~SceneController() = default;
+
+void SceneController::model_replaced() {
+  solver_.reset();
+  renderer_->set_surface(document_.surface(), document_.curvature());
+  solver_ = std::make_unique<HighlightSolver>(document_.surface(), document_.curvature());
+  ramp_.clear();
+  document_changed();
+}
+
+void SceneController::set_filter(const ViewFilter& filter) {
+  const bool mask_changed = filter.mask != filter_.mask;
+  filter_ = filter;
+  if (mask_changed) renderer_->set_mask_mode(filter.mask);
+  if (solver_) solver_->reset();
+  Q_EMIT needs_render();
+}
+
+void SceneController::set_silhouettes(const SilhouetteStyle& style) {
+  renderer_->set_silhouettes(style);
+  Q_EMIT needs_render();
+}
+
+void SceneController::document_changed() {
+  if (!document_.has_model()) return;
+  const HighlightDocument& d = document_.highlights();
+  renderer_->set_light(d.light);
+  renderer_->set_base_color(d.base_color);
+  if (d.ramp != ramp_) {
+    ramp_ = d.ramp;
+    const std::string prefix = "builtin:";
+    try {
+      renderer_->set_ramp(
+          builtin_ramp(d.ramp.rfind(prefix, 0) == 0 ? d.ramp.substr(prefix.size()) : d.ramp));
+    } catch (const std::invalid_argument&) {
+      renderer_->set_ramp(builtin_ramp("three-band"));
+    }
+  }
+  Q_EMIT needs_render();
+}
+
+HighlightDocument SceneController::filtered_document() const {
+  HighlightDocument d = document_.highlights();
+  if (filter_.only_layer) {
+    const int index = *filter_.only_layer;
+    std::vector<HighlightLayer> one;
+    if (index >= 0 && index < int(d.layers.size())) {
+      one.push_back(d.layers[std::size_t(index)]);
+      one.back().visible = true;
+      one.back().solo = false;
+      if (filter_.method_override) one.back().method = *filter_.method_override;
+    }
+    d.layers = std::move(one);
+  }
+  return d;
+}
+
+const SolvedLayer* SceneController::solved_layer(int index) const {
+  if (filter_.only_layer) index = index == *filter_.only_layer ? 0 : -1;
+  if (index < 0 || index >= int(solved_.size())) return nullptr;
+  return &solved_[std::size_t(index)];
+}
+
+void SceneController::prepare_frame() {
+  if (!solver_) return;
+  const HighlightDocument d = filter_.only_layer ? filtered_document() : document_.highlights();
+  solved_ = solver_->solve(d, renderer_->viewer());
+  const SolveStats& s = solver_->stats();
+  stats_.searched = s.searched;
+  if (s.searched) {
+    stats_.search_ms = s.search_ms;
+    stats_.faces = s.faces;
+    stats_.solved = s.solved;
+  }
+  bool any_solo = false;
+  for (const HighlightLayer& l : d.layers)
+    any_solo = any_solo || (l.solo && l.visible);
+  render_layers_.clear();
+  not_drawn_ = 0;
+  for (std::size_t i = 0; i < d.layers.size(); ++i) {
+    const HighlightLayer& l = d.layers[i];
+    if (!l.visible || (any_solo && !l.solo)) continue;
+    RenderLayer r;
+    r.method = l.method;
+    r.color = l.color;
+    r.intensity = l.intensity;
+    r.blend = l.blend;
+    if (l.method == HighlightMethod::ProjectedTexture) {
+      if (!solved_[i].found) continue;  // no maximum in the region for this light and view
+      r.projector = solved_[i].frame;
+      r.texture = document_.textures().find(l.texture);
+      r.texture_version = document_.textures().version(l.texture);
+    } else {
+      r.anjyo = l.anjyo;
+      r.threshold = l.threshold;
+      r.softness = l.softness;
+    }
+    if (int(render_layers_.size()) == kMaxRenderLayers) {
+      ++not_drawn_;
+      continue;
+    }
+    render_layers_.push_back(r);
+  }
+  renderer_->set_layers(render_layers_);
+}
+
+}  // namespace glint::ui

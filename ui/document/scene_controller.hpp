@@ -1,0 +1,75 @@
+#pragma once
+// Draws a StudioDocument: owns the toon renderer of one view and the highlight solver, and turns
+// the document into renderer state. Document edits set uniforms only; the per-frame work (the
+// maximal-intensity search, which reruns only when light, viewer or regions changed) happens in
+// prepare_frame(), called by the viewport just before VTK renders.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <QObject>
+
+#include "glint/geometry/highlight_solver.hpp"
+#include "glint/render/toon_renderer.hpp"
+
+namespace glint::ui {
+
+class StudioDocument;
+
+// Which layers a view draws, and how.
+struct ViewFilter {
+  std::optional<int> only_layer;                   // one layer alone (the compare views)
+  std::optional<HighlightMethod> method_override;  // draw it with this method
+  bool mask = false;                               // coverage mask instead of the shaded picture
+};
+
+struct FrameStats {
+  double search_ms = 0;
+  bool searched = false;
+  std::size_t faces = 0, solved = 0;
+  double render_ms = 0;
+};
+
+class SceneController : public QObject {
+  Q_OBJECT
+
+ public:
+  SceneController(StudioDocument& document, QObject* parent = nullptr);
+  ~SceneController() override;
+
+  ToonRenderer& renderer() { return *renderer_; }
+  void set_filter(const ViewFilter& filter);
+  const ViewFilter& filter() const { return filter_; }
+  void set_silhouettes(const SilhouetteStyle& style);
+
+  // Solves the layers for the renderer's camera and hands the frames to the renderer.
+  void prepare_frame();
+  const FrameStats& stats() const { return stats_; }
+  // The solved layers of the last frame, one per document layer (the filter's document when a
+  // filter is set: then only `only_layer` is meaningful).
+  const std::vector<SolvedLayer>& solved() const { return solved_; }
+  const SolvedLayer* solved_layer(int index) const;
+  // How many layers the renderer could not draw (beyond kMaxRenderLayers).
+  int layers_not_drawn() const { return not_drawn_; }
+
+ Q_SIGNALS:
+  void needs_render();
+
+ private:
+  void model_replaced();
+  void document_changed();
+  HighlightDocument filtered_document() const;
+
+  StudioDocument& document_;
+  std::unique_ptr<ToonRenderer> renderer_;
+  std::unique_ptr<HighlightSolver> solver_;
+  ViewFilter filter_;
+  std::vector<SolvedLayer> solved_;
+  std::vector<RenderLayer> render_layers_;
+  FrameStats stats_;
+  int not_drawn_ = 0;
+  std::string ramp_;
+};
+
+}  // namespace glint::ui

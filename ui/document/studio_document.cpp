@@ -1,0 +1,176 @@
+#include "document/studio_document.hpp"
+
+#include <system_error>
+
+#include "glint/geometry/error.hpp"
+#include "glint/geometry/sidecar.hpp"
+
+#include "commands/document_commands.hpp"
+
+namespace glint::ui {
+
+StudioDocument::StudioDocument(QObject* parent) : QObject(parent) {
+  connect(&undo_, &QUndoStack::cleanChanged, this, [this] { emit_modified(); });
+  connect(&undo_, &QUndoStack::indexChanged, this, [this] { emit_modified(); });
+}
+
+StudioDocument::~StudioDocument() = default;
+
+void StudioDocument::emit_modified() {
+  const bool now = modified();
+  if (now != last_modified_) {
+    last_modified_ = now;
+    Q_EMIT modified_changed(now);
+  }
+}
+
+void StudioDocument::adopt(std::unique_ptr<LoadedModel> model, HighlightDocument highlights) {
+  undo_.clear();
+  sidecar_ = model->sidecar;
+  model_ = std::move(model);
+  highlights_ = std::move(highlights);
+  textures_.clear();
+  textures_.set_base_dir(sidecar_.parent_path());
+  current_layer_ = highlights_.layers.empty() ? -1 : 0;
+  interaction_ = 0;
+  Q_EMIT model_replaced();
+  Q_EMIT changed();
+  Q_EMIT current_layer_changed(current_layer_);
+  last_modified_ = !modified();
+  emit_modified();
+}
+
+void StudioDocument::set_current_layer(int index) {
+  if (index < -1 || index >= int(highlights_.layers.size())) index = -1;
+  if (index == current_layer_) return;
+  current_layer_ = index;
+  Q_EMIT current_layer_changed(index);
+}
+
+const HighlightLayer* StudioDocument::layer(int index) const {
+  if (index < 0 || index >= int(highlights_.layers.size())) return nullptr;
+  return &highlights_.layers[std::size_t(index)];
+}
+
+void StudioDocument::edit(const QString& name,
+                          const std::function<void(HighlightDocument&)>& change) {
+  HighlightDocument after = highlights_;
+  change(after);
+  if (after == highlights_) return;
+  int layer_after = current_layer_;
+  if (layer_after >= int(after.layers.size())) layer_after = int(after.layers.size()) - 1;
+  undo_.push(new HighlightEditCommand(*this, name, highlights_, current_layer_, std::move(after),
+                                      layer_after, interaction_));
+}
+
+void StudioDocument::edit_layer(int index, const QString& name,
+                                const std::function<void(HighlightLayer&)>& change) {
+  if (!layer(index)) return;
+  edit(name, [&](HighlightDocument& d) { change(d.layers[std::size_t(index)]); });
+}
+
+void StudioDocument::begin_interaction() {
+  interaction_ = next_interaction_++;
+}
+void StudioDocument::end_interaction() {
+  interaction_ = 0;
+}
+
+void StudioDocument::restore(const HighlightDocument& highlights, int current_layer) {
+  highlights_ = highlights;
+  Q_EMIT changed();
+  if (current_layer >= int(highlights_.layers.size()))
+    current_layer = int(highlights_.layers.size()) - 1;
+  if (current_layer != current_layer_) {
+    current_layer_ = current_layer;
+    Q_EMIT current_layer_changed(current_layer_);
+  }
+}
+
+void StudioDocument::notify_texture_changed(const std::string& id) {
+  Q_EMIT texture_changed(QString::fromStdString(id));
+  emit_modified();
+}
+
+void StudioDocument::record_texture_edit(const std::string& id, Image before, const QString& name) {
+  const Image* now = textures_.find(id);
+  if (!now) return;
+  undo_.push(new TextureEditCommand(*this, name, id, std::move(before), *now));
+  emit_modified();
+}
+
+std::string StudioDocument::model_stem() const {
+  return model_ ? model_->path.stem().string() : std::string("untitled");
+}
+
+std::string StudioDocument::make_layer_texture_editable(int index) {
+  const HighlightLayer* l = layer(index);
+  if (!l) return {};
+  if (!TextureStore::is_builtin(l->texture) && textures_.editable(l->texture)) return l->texture;
+  const Image* source = textures_.find(l->texture);
+  Image copy = source ? *source : make_image(256, 256, 255, 255, 255, 0);
+  std::string name =
+      TextureStore::is_builtin(l->texture) ? l->texture.substr(8) : std::string("texture");
+  const std::string id = textures_.new_painted_id(model_stem(), name);
+  textures_.put(id, std::move(copy), true);
+  edit_layer(index, tr("Make Texture Paintable"),
+             [&](HighlightLayer& layer) { layer.texture = id; });
+  return id;
+}
+
+void StudioDocument::save(const std::filesystem::path& sidecar, const CameraState& camera) {
+  if (!model_) return;
+  HighlightDocument out = highlights_;
+  const std::filesystem::path new_base = sidecar.parent_path();
+  std::error_code ec;
+  if (std::filesystem::absolute(new_base, ec)
+      != std::filesystem::absolute(textures_.base_dir(), ec)) {
+    // Saved elsewhere: textures on disk are named again relative to the new folder; unsaved ones
+    // keep their relative names and are written there.
+    for (HighlightLayer& l : out.layers) {
+      if (TextureStore::is_builtin(l.texture) || textures_.unsaved(l.texture)) continue;
+      const std::filesystem::path file = textures_.file_for(l.texture);
+      std::filesystem::path relative = std::filesystem::absolute(file, ec).lexically_relative(
+          std::filesystem::absolute(new_base, ec));
+      if (!relative.empty()) l.texture = relative.generic_string();
+    }
+    TextureStore moved;
+    moved.set_base_dir(new_base);
+    for (std::size_t i = 0; i < out.layers.size(); ++i) {
+      const std::string& old_id = highlights_.layers[i].texture;
+      if (const Image* image = textures_.find(old_id))
+        moved.put(out.layers[i].texture, *image, textures_.unsaved(old_id));
+    }
+    moved.save_unsaved();
+    textures_ = std::move(moved);
+  } else {
+    textures_.save_unsaved();
+  }
+  std::filesystem::path model_file =
+      std::filesystem::absolute(model_->path, ec)
+          .lexically_relative(std::filesystem::absolute(new_base, ec));
+  if (model_file.empty()) model_file = std::filesystem::absolute(model_->path, ec);
+  out.model_file = model_file.generic_string();
+  out.model_sha256 = model_->sha256;
+  out.camera = camera;
+  // A sidecar that could not be read when the model was opened is kept, not overwritten.
+  if (!model_->sidecar_problem.empty() && std::filesystem::exists(sidecar, ec)) {
+    std::filesystem::path backup = sidecar;
+    backup += ".unreadable";
+    std::filesystem::rename(sidecar, backup, ec);
+    model_->sidecar_problem.clear();
+  }
+  save_sidecar(out, sidecar);
+  sidecar_ = sidecar;
+  const bool layers_renamed = out.layers != highlights_.layers;
+  highlights_ = std::move(out);
+  // Earlier steps name textures relative to the old folder: they cannot be undone into this one.
+  if (layers_renamed) {
+    undo_.clear();
+    Q_EMIT changed();
+  }
+  undo_.setClean();
+  emit_modified();
+}
+
+}  // namespace glint::ui

@@ -1,0 +1,109 @@
+#pragma once
+// The document an artist edits in Studio: the character (its surface and curvature, read-only
+// once loaded), the highlight document saved in the sidecar, the textures its layers use, the
+// current layer, and the undo stack every edit goes through. Widgets never change the highlight
+// document directly: they call edit(), which records an undoable command.
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include "glint/geometry/highlight_document.hpp"
+#include "glint/geometry/mesh_io.hpp"
+#include "glint/geometry/mesh_report.hpp"
+#include "glint/geometry/surface.hpp"
+
+#include "document/texture_store.hpp"
+
+namespace glint::ui {
+
+// What the loader hands over: a character ready to draw, and the sidecar found beside it.
+struct LoadedModel {
+  std::filesystem::path path;
+  std::unique_ptr<Surface> surface;
+  const CurvatureField* curvature = nullptr;  // owned by the surface
+  LoadReport report;
+  BoundingBox bounds;  // of the vertices faces use
+  std::string sha256;
+  double load_ms = 0, curvature_ms = 0;
+  std::optional<HighlightDocument> highlights;  // from the sidecar, when one was read
+  std::filesystem::path sidecar;                // where the document is saved
+  std::string sidecar_problem;                  // a sidecar existed but could not be used
+};
+
+class StudioDocument : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit StudioDocument(QObject* parent = nullptr);
+  ~StudioDocument() override;
+
+  bool has_model() const { return model_ != nullptr; }
+  const LoadedModel& model() const { return *model_; }
+  const Surface& surface() const { return *model_->surface; }
+  const CurvatureField& curvature() const { return *model_->curvature; }
+  const HighlightDocument& highlights() const { return highlights_; }
+  const std::filesystem::path& sidecar_path() const { return sidecar_; }
+  TextureStore& textures() { return textures_; }
+  QUndoStack* undo_stack() { return &undo_; }
+
+  // Replaces everything (a newly opened model); the undo history starts empty.
+  void adopt(std::unique_ptr<LoadedModel> model, HighlightDocument highlights);
+
+  int current_layer() const { return current_layer_; }
+  void set_current_layer(int index);
+  const HighlightLayer* layer(int index) const;
+
+  // One undoable edit of the highlight document. Edits made between begin_interaction() and
+  // end_interaction() (a drag, a slider move, a brush stroke) merge into one undo step.
+  void edit(const QString& name, const std::function<void(HighlightDocument&)>& change);
+  void edit_layer(int index, const QString& name,
+                  const std::function<void(HighlightLayer&)>& change);
+  void begin_interaction();
+  void end_interaction();
+  bool interacting() const { return interaction_ != 0; }
+
+  // The texture of a layer, replaced in place by painting: records the before and after images.
+  void record_texture_edit(const std::string& id, Image before, const QString& name);
+  // Copies a built-in (or any) texture into a new painted texture and assigns it to the layer;
+  // returns the new id. Undoable.
+  std::string make_layer_texture_editable(int layer);
+  std::string model_stem() const;
+
+  // Saves textures and then the sidecar, atomically; throws InputError naming the file.
+  void save(const std::filesystem::path& sidecar, const CameraState& camera);
+  bool modified() const { return !undo_.isClean() || textures_.any_unsaved(); }
+
+  // Used by the undo commands.
+  void restore(const HighlightDocument& highlights, int current_layer);
+  void notify_texture_changed(const std::string& id);
+  std::uint64_t interaction_serial() const { return interaction_; }
+
+ Q_SIGNALS:
+  void model_replaced();
+  void changed();  // the highlight document changed (any edit, undo or redo)
+  void current_layer_changed(int index);
+  void texture_changed(const QString& id);
+  void modified_changed(bool modified);
+
+ private:
+  void emit_modified();
+
+  std::unique_ptr<LoadedModel> model_;
+  HighlightDocument highlights_;
+  std::filesystem::path sidecar_;
+  TextureStore textures_;
+  QUndoStack undo_;
+  int current_layer_ = -1;
+  std::uint64_t interaction_ = 0;
+  std::uint64_t next_interaction_ = 1;
+  bool last_modified_ = false;
+};
+
+}  // namespace glint::ui

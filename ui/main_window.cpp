@@ -1,0 +1,596 @@
+#include "main_window.hpp"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QSettings>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QToolButton>
+
+#include "glint/geometry/error.hpp"
+#include "glint/geometry/sidecar.hpp"
+
+#include "compare/compare_view.hpp"
+#include "painter/texture_painter.hpp"
+#include "panels/layers_panel.hpp"
+#include "panels/properties_panel.hpp"
+#include "panels/scene_panel.hpp"
+#include "panels/texture_library_panel.hpp"
+
+namespace glint::ui {
+
+namespace {
+
+constexpr int kMaxRecent = 10;
+const QStringList kModelSuffixes{"obj", "off", "ply", "stl"};
+
+bool is_sidecar_name(const QString& file) {
+  return file.endsWith(".glint.json", Qt::CaseInsensitive);
+}
+bool is_model_name(const QString& file) {
+  return kModelSuffixes.contains(QFileInfo(file).suffix().toLower());
+}
+
+// A new model's document: one highlight, ready to drag.
+HighlightDocument starter_document() {
+  HighlightDocument d;
+  HighlightLayer layer;
+  layer.name = "Highlight 1";
+  layer.texture = "builtin:star";
+  d.layers.push_back(layer);
+  return d;
+}
+
+}  // namespace
+
+MainWindow::MainWindow() {
+  setObjectName("GlintStudio");
+  setAcceptDrops(true);
+  setDockNestingEnabled(true);
+  resize(1440, 900);
+
+  central_ = new QStackedWidget(this);
+  viewport_ = new StudioViewport(document_, brush_, central_);
+  compare_ = new CompareView(document_, brush_, viewport_->camera(), central_);
+  central_->addWidget(viewport_);
+  central_->addWidget(compare_);
+  setCentralWidget(central_);
+
+  fps_label_ = new QLabel(this);
+  stage_label_ = new QLabel(this);
+  iou_label_ = new QLabel(this);
+  model_label_ = new QLabel(this);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(220);
+  progress_->setTextVisible(true);
+  progress_->hide();
+  cancel_ = new QToolButton(this);
+  cancel_->setText(tr("Cancel"));
+  cancel_->hide();
+  statusBar()->addWidget(model_label_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+  statusBar()->addPermanentWidget(iou_label_);
+  statusBar()->addPermanentWidget(stage_label_);
+  statusBar()->addPermanentWidget(fps_label_);
+  iou_label_->hide();
+
+  build_docks();
+  build_actions();
+
+  connect(&loader_, &MeshLoader::progress, this, [this](const QString& stage, double fraction) {
+    progress_->show();
+    cancel_->show();
+    progress_->setValue(int(fraction * 1000));
+    progress_->setFormat(stage + "  %p%");
+  });
+  connect(&loader_, &MeshLoader::loaded, this, &MainWindow::model_loaded);
+  connect(&loader_, &MeshLoader::failed, this, &MainWindow::load_failed);
+  connect(&loader_, &MeshLoader::cancelled, this, [this] {
+    progress_->hide();
+    cancel_->hide();
+    statusBar()->showMessage(tr("Opening cancelled"), 4000);
+  });
+  connect(cancel_, &QToolButton::clicked, &loader_, &MeshLoader::cancel);
+  connect(&document_, &StudioDocument::modified_changed, this, &MainWindow::update_title);
+  connect(&document_, &StudioDocument::model_replaced, this, &MainWindow::update_title);
+  connect(viewport_, &VtkViewport::frame_rendered, this, &MainWindow::update_stats);
+  connect(compare_->projected(), &VtkViewport::frame_rendered, this, &MainWindow::update_stats);
+  for (StudioViewport* v : {viewport_, compare_->projected(), compare_->halfway()})
+    connect(v, &StudioViewport::status_message, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 4000); });
+  connect(compare_, &CompareView::coverage_measured, this, [this](double iou) {
+    iou_label_->setText(tr("Coverage IoU %1").arg(iou, 0, 'f', 3));
+    iou_label_->setToolTip(
+        tr("Intersection over union of the projected-texture and halfway-vector masks"));
+    iou_label_->show();
+  });
+  connect(scene_, &ScenePanel::silhouettes_changed, this, [this](const SilhouetteStyle& s) {
+    for (StudioViewport* v : {viewport_, compare_->projected(), compare_->halfway()})
+      v->scene().set_silhouettes(s);
+  });
+  connect(properties_, &PropertiesPanel::tool_requested, this, &MainWindow::set_tool);
+  connect(properties_, &PropertiesPanel::paint_texture_requested, this, &MainWindow::show_painter);
+  restore_settings();
+  update_title();
+}
+
+MainWindow::~MainWindow() {
+  loader_.cancel();
+}
+
+void MainWindow::build_docks() {
+  const auto dock = [this](const QString& title, const QString& name, QWidget* content,
+                           Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(content);
+    addDockWidget(area, d);
+    return d;
+  };
+  layers_ = new LayersPanel(document_, this);
+  properties_ = new PropertiesPanel(document_, this);
+  scene_ = new ScenePanel(document_, this);
+  library_ = new TextureLibraryPanel(document_, this);
+  painter_ = new TexturePainter(document_, this);
+  QDockWidget* layers = dock(tr("Layers"), "LayersDock", layers_, Qt::LeftDockWidgetArea);
+  QDockWidget* library = dock(tr("Textures"), "TexturesDock", library_, Qt::LeftDockWidgetArea);
+  QDockWidget* properties =
+      dock(tr("Properties"), "PropertiesDock", properties_, Qt::RightDockWidgetArea);
+  QDockWidget* scene = dock(tr("Scene"), "SceneDock", scene_, Qt::RightDockWidgetArea);
+  painter_dock_ = dock(tr("Texture Painter"), "PainterDock", painter_, Qt::RightDockWidgetArea);
+  splitDockWidget(layers, library, Qt::Vertical);
+  tabifyDockWidget(properties, scene);
+  tabifyDockWidget(scene, painter_dock_);
+  properties->raise();
+  resizeDocks({layers, properties}, {260, 340}, Qt::Horizontal);
+  resizeDocks({layers, library}, {260, 420}, Qt::Vertical);
+}
+
+void MainWindow::build_actions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::open_dialog);
+  recent_menu_ = file->addMenu(tr("Open &Recent"));
+  file->addAction(tr("Open &Demo Character"), this, &MainWindow::open_demo);
+  file->addSeparator();
+  file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] {
+    const QString start = QString::fromStdString(document_.sidecar_path().string());
+    const QString f = QFileDialog::getSaveFileName(this, tr("Save Highlight Document"), start,
+                                                   tr("Glint documents (*.glint.json)"));
+    if (f.isEmpty()) return;
+    save_as(std::filesystem::path((is_sidecar_name(f) ? f : f + ".glint.json").toStdString()));
+  });
+  file->addSeparator();
+  file->addAction(tr("&Import Texture…"), this, [this] { library_->import_dialog(); });
+  file->addAction(tr("Save &Screenshot…"), this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Save Screenshot"), QString(),
+                                                   tr("PNG images (*.png)"));
+    if (!f.isEmpty() && !grab().save(f)) show_error(tr("Cannot save screenshot"), f);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = document_.undo_stack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcuts(QKeySequence::Undo);
+  QAction* redo = document_.undo_stack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts(
+      {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction(tr("&Add Layer"), QKeySequence(Qt::SHIFT | Qt::Key_A), layers_,
+                  &LayersPanel::add_layer);
+  edit->addAction(tr("&Remove Layer"), QKeySequence(Qt::Key_Delete), layers_,
+                  &LayersPanel::remove_layer);
+  edit->addAction(tr("Move Layer &Up"), QKeySequence(Qt::CTRL | Qt::Key_BracketLeft), this,
+                  [this] { layers_->move_layer(-1); });
+  edit->addAction(tr("Move Layer &Down"), QKeySequence(Qt::CTRL | Qt::Key_BracketRight), this,
+                  [this] { layers_->move_layer(1); });
+  edit->addAction(tr("&Solo Layer"), QKeySequence(Qt::Key_S), layers_, &LayersPanel::toggle_solo);
+  edit->addAction(tr("Reset &Projector"), QKeySequence(Qt::ALT | Qt::Key_R), this, [this] {
+    document_.edit_layer(document_.current_layer(), tr("Reset Projector"),
+                         [](HighlightLayer& l) { l.offsets = {}; });
+  });
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), this,
+                  [this] { viewport_->frame_all(); });
+  QMenu* views = view->addMenu(tr("Standard &Views"));
+  const struct {
+    const char* name;
+    StandardView v;
+    QKeySequence key;
+  } standard[] = {{"Front", StandardView::Front, QKeySequence(Qt::KeypadModifier | Qt::Key_1)},
+                  {"Back", StandardView::Back,
+                   QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_1)},
+                  {"Right", StandardView::Right, QKeySequence(Qt::KeypadModifier | Qt::Key_3)},
+                  {"Left", StandardView::Left,
+                   QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_3)},
+                  {"Top", StandardView::Top, QKeySequence(Qt::KeypadModifier | Qt::Key_7)},
+                  {"Bottom", StandardView::Bottom,
+                   QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_7)}};
+  for (const auto& s : standard) {
+    const StandardView v = s.v;
+    QAction* a =
+        views->addAction(tr(s.name), s.key, this, [this, v] { viewport_->standard_view(v); });
+    Q_UNUSED(a);
+  }
+  perspective_action_ =
+      view->addAction(tr("&Perspective"), QKeySequence(Qt::KeypadModifier | Qt::Key_5), this,
+                      [this](bool on) { viewport_->set_perspective(on); });
+  perspective_action_->setCheckable(true);
+  view->addSeparator();
+  compare_action_ = view->addAction(tr("&Compare Methods"), QKeySequence(Qt::Key_C), this,
+                                    &MainWindow::set_compare);
+  compare_action_->setCheckable(true);
+  outline_action_ = view->addAction(tr("Compare &Outlines"), QKeySequence(Qt::Key_O), this,
+                                    [this](bool on) { compare_->set_outlines(on); });
+  outline_action_->setCheckable(true);
+  outline_action_->setChecked(true);
+  QAction* gizmos =
+      view->addAction(tr("Show &Gizmos"), QKeySequence(Qt::Key_H), this, [this](bool on) {
+        viewport_->set_gizmos_visible(on);
+        compare_->projected()->set_gizmos_visible(on);
+      });
+  gizmos->setCheckable(true);
+  gizmos->setChecked(true);
+  view->addSeparator();
+  panels_menu_ = view->addMenu(tr("&Panels"));
+  for (QDockWidget* d : findChildren<QDockWidget*>())
+    panels_menu_->addAction(d->toggleViewAction());
+  view->addAction(tr("&Reset Layout"), this, [this] {
+    QSettings().remove("window/state");
+    for (QDockWidget* d : findChildren<QDockWidget*>()) {
+      d->setFloating(false);
+      d->show();
+    }
+  });
+
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  auto* group = new QActionGroup(this);
+  const struct {
+    Tool tool;
+    QKeySequence key;
+    const char* tip;
+  } tool_list[] = {
+      {Tool::Move, QKeySequence(Qt::Key_W),
+       "Drag a highlight over the surface; drag its ring to rotate, its handles to scale"},
+      {Tool::Rotate, QKeySequence(Qt::Key_E),
+       "Drag a highlight to turn it about its projector's axis"},
+      {Tool::Scale, QKeySequence(Qt::Key_R),
+       "Drag a highlight to scale it; Shift+wheel, Ctrl+wheel and Alt+wheel also scale"},
+      {Tool::PickRegion, QKeySequence(Qt::Key_G),
+       "Click a part of the model: the layer lives on that piece"},
+      {Tool::PaintRegion, QKeySequence(Qt::Key_B),
+       "Paint the faces the layer lives on; Ctrl erases, Ctrl+wheel sizes the brush"},
+      {Tool::PaintTexture, QKeySequence(Qt::Key_P),
+       "Paint into the layer's texture on the model; Ctrl+wheel sizes the brush"}};
+  QToolBar* bar = addToolBar(tr("Tools"));
+  bar->setObjectName("ToolsBar");
+  bar->setMovable(false);
+  for (const auto& t : tool_list) {
+    const Tool tool = t.tool;
+    QAction* a = tools->addAction(tool_name(tool), t.key, this, [this, tool] { set_tool(tool); });
+    a->setCheckable(true);
+    a->setToolTip(QString("%1 (%2): %3").arg(tool_name(tool), t.key.toString(), tr(t.tip)));
+    group->addAction(a);
+    bar->addAction(a);
+    tool_actions_[tool] = a;
+  }
+  tool_actions_[Tool::Move]->setChecked(true);
+  bar->addSeparator();
+  bar->addAction(compare_action_);
+  tools->addSeparator();
+  tools->addAction(tr("Smaller Brush"), QKeySequence(Qt::Key_BracketLeft), this,
+                   [this] { brush_.model_radius = std::max(2.f, brush_.model_radius / 1.2f); });
+  tools->addAction(tr("Larger Brush"), QKeySequence(Qt::Key_BracketRight), this,
+                   [this] { brush_.model_radius = std::min(400.f, brush_.model_radius * 1.2f); });
+  tools->addAction(tr("Texture &Painter"), QKeySequence(Qt::CTRL | Qt::Key_P), this,
+                   &MainWindow::show_painter);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&Controls"), QKeySequence::HelpContents, this, &MainWindow::show_controls);
+  help->addAction(tr("&About Glint Studio"), this, &MainWindow::show_about);
+  refresh_recent();
+}
+
+void MainWindow::set_tool(Tool tool) {
+  for (StudioViewport* v : {viewport_, compare_->projected()})
+    v->set_tool(tool);
+  if (QAction* a = tool_actions_[tool]) a->setChecked(true);
+  statusBar()->showMessage(tr("%1 tool").arg(tool_name(tool)), 2500);
+}
+
+void MainWindow::set_compare(bool on) {
+  central_->setCurrentIndex(on ? 1 : 0);
+  compare_action_->setChecked(on);
+  if (on) compare_->measure();
+  iou_label_->setVisible(on && compare_->last().has_value());
+  (on ? compare_->projected() : viewport_)->update();
+}
+
+void MainWindow::show_painter() {
+  painter_dock_->show();
+  painter_dock_->raise();
+}
+
+void MainWindow::restore_settings() {
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+void MainWindow::save_settings() {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+}
+
+void MainWindow::show_error(const QString& title, const QString& text) {
+  last_error_ = title + ": " + text;
+  if (error_sink_) {
+    error_sink_(title, text);
+    return;
+  }
+  QMessageBox::critical(this, title, text);
+}
+
+bool MainWindow::confirm_discard() {
+  if (!document_.modified()) return true;
+  if (error_sink_) return true;  // unattended: never block on a question
+  const auto answer = QMessageBox::warning(
+      this, tr("Unsaved changes"),
+      tr("%1 has unsaved changes. Save them first?")
+          .arg(QString::fromStdString(document_.sidecar_path().filename().string())),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) return save();
+  return true;
+}
+
+void MainWindow::open_dialog() {
+  QSettings settings;
+  const QString f = QFileDialog::getOpenFileName(
+      this, tr("Open Character"), settings.value("paths/open").toString(),
+      tr("Characters and documents (*.obj *.off *.ply *.stl *.glint.json);;All files (*)"));
+  if (f.isEmpty()) return;
+  settings.setValue("paths/open", QFileInfo(f).absolutePath());
+  open(std::filesystem::path(f.toStdString()));
+}
+
+void MainWindow::open(const std::filesystem::path& file,
+                      const std::optional<std::filesystem::path>& sidecar) {
+  if (!confirm_discard()) return;
+  statusBar()->showMessage(tr("Opening %1…").arg(QString::fromStdString(file.filename().string())));
+  progress_->setValue(0);
+  progress_->setFormat(tr("Opening  %p%"));
+  progress_->show();
+  cancel_->show();
+  loader_.start(file, sidecar);
+}
+
+void MainWindow::open_demo() {
+  const std::filesystem::path demo = GLINT_DEMO_MODEL;
+  std::error_code ec;
+  if (!std::filesystem::exists(demo, ec)) {
+    show_error(tr("No demo character"),
+               tr("%1 is missing. Run scripts/setup.sh to fetch the test models.")
+                   .arg(QString::fromStdString(demo.string())));
+    return;
+  }
+  // The demo starts fresh: its document is not read from (or saved next to) the shared model.
+  const std::filesystem::path sidecar =
+      std::filesystem::temp_directory_path(ec) / "glint-demo" / "bear.glint.json";
+  std::filesystem::create_directories(sidecar.parent_path(), ec);
+  std::filesystem::remove(sidecar, ec);
+  open(demo, sidecar);
+}
+
+void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {
+  progress_->hide();
+  cancel_->hide();
+  auto model = std::make_unique<LoadedModel>(std::move(*loaded));
+  const bool from_sidecar = model->highlights.has_value();
+  HighlightDocument highlights = from_sidecar ? *model->highlights : starter_document();
+  const QString problem = QString::fromStdString(model->sidecar_problem);
+  const QStringList warnings = [&] {
+    QStringList w;
+    for (const std::string& s : model->report.warnings)
+      w << QString::fromStdString(s);
+    return w;
+  }();
+  const QString path = QString::fromStdString(model->path.string());
+  const QString summary = tr("%1 · %2 vertices · %3 triangles · loaded in %4 ms, curvature %5 ms")
+                              .arg(QString::fromStdString(model->path.filename().string()))
+                              .arg(model->surface->mesh().vertex_count())
+                              .arg(model->surface->mesh().face_count())
+                              .arg(model->load_ms, 0, 'f', 0)
+                              .arg(model->curvature_ms, 0, 'f', 0);
+  document_.adopt(std::move(model), std::move(highlights));
+  model_label_->setText(summary);
+  if (from_sidecar) {
+    apply_camera_state(viewport_->camera(), document_.highlights().camera);
+    viewport_->camera_moved();
+  } else {
+    viewport_->standard_view(StandardView::Front);
+  }
+  if (!path.startsWith(QDir::tempPath()) && !path.contains("glint-demo")) add_recent(path);
+  statusBar()->showMessage(tr("Opened %1").arg(path), 4000);
+  if (!problem.isEmpty())
+    show_error(tr("Highlight document not read"),
+               tr("%1\n\nThe model opened with a new document; the old file is kept as .unreadable "
+                  "when you save.")
+                   .arg(problem));
+  else if (!warnings.isEmpty())
+    statusBar()->showMessage(warnings.join("; "), 8000);
+  Q_EMIT document_ready();
+}
+
+void MainWindow::load_failed(const QString& file, const QString& reason) {
+  progress_->hide();
+  cancel_->hide();
+  statusBar()->showMessage(tr("Could not open %1").arg(file), 6000);
+  show_error(tr("Cannot open file"), tr("%1\n\n%2").arg(file, reason));
+  Q_EMIT document_ready();
+}
+
+bool MainWindow::save() {
+  if (!document_.has_model()) return false;
+  return save_as(document_.sidecar_path());
+}
+
+bool MainWindow::save_as(const std::filesystem::path& sidecar) {
+  if (!document_.has_model()) return false;
+  try {
+    document_.save(sidecar, camera_state(viewport_->camera()));
+    statusBar()->showMessage(tr("Saved %1").arg(QString::fromStdString(sidecar.string())), 4000);
+    update_title();
+    return true;
+  } catch (const InputError& e) {
+    show_error(tr("Cannot save"),
+               tr("%1\n\n%2\n\nNothing was lost: the document is still open.")
+                   .arg(QString::fromStdString(e.file()), QString::fromStdString(e.detail())));
+  } catch (const std::exception& e) {
+    show_error(tr("Cannot save"),
+               QString::fromStdString(sidecar.string()) + "\n\n" + QString::fromUtf8(e.what()));
+  }
+  return false;
+}
+
+void MainWindow::add_recent(const QString& file) {
+  QSettings settings;
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(file);
+  recent.prepend(file);
+  while (recent.size() > kMaxRecent)
+    recent.removeLast();
+  settings.setValue("recent", recent);
+  refresh_recent();
+}
+
+void MainWindow::refresh_recent() {
+  recent_menu_->clear();
+  const QStringList recent = QSettings().value("recent").toStringList();
+  for (const QString& f : recent)
+    recent_menu_
+        ->addAction(QFileInfo(f).fileName(), this,
+                    [this, f] { open(std::filesystem::path(f.toStdString())); })
+        ->setToolTip(f);
+  if (recent.isEmpty())
+    recent_menu_->addAction(tr("(none)"))->setEnabled(false);
+  else {
+    recent_menu_->addSeparator();
+    recent_menu_->addAction(tr("Clear List"), this, [this] {
+      QSettings().remove("recent");
+      refresh_recent();
+    });
+  }
+}
+
+void MainWindow::update_title() {
+  QString name = tr("Untitled");
+  if (document_.has_model())
+    name = QString::fromStdString(document_.sidecar_path().filename().string());
+  setWindowTitle(tr("%1[*] — Glint Studio").arg(name));
+  setWindowModified(document_.modified());
+}
+
+void MainWindow::update_stats(double frame_ms) {
+  const FrameStats& s =
+      (central_->currentIndex() == 0 ? viewport_ : compare_->projected())->scene().stats();
+  fps_label_->setText(tr("%1 fps · frame %2 ms")
+                          .arg(frame_ms > 0 ? 1000.0 / frame_ms : 0, 0, 'f', 0)
+                          .arg(frame_ms, 0, 'f', 1));
+  const double fraction = s.faces ? 100.0 * double(s.solved) / double(s.faces) : 0;
+  stage_label_->setText(tr("search %1 ms%2 · solved %3 %")
+                            .arg(s.search_ms, 0, 'f', 2)
+                            .arg(s.searched ? QString() : tr(" (cached)"))
+                            .arg(fraction, 0, 'f', 3));
+  stage_label_->setToolTip(
+      tr("Maximal-intensity search (reruns only when the light, camera or regions change) and the "
+         "share of faces that reached the solve"));
+}
+
+QString MainWindow::status_text() const {
+  return fps_label_->text() + " | " + stage_label_->text() + " | " + iou_label_->text();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!confirm_discard()) {
+    event->ignore();
+    return;
+  }
+  save_settings();
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls()) {
+    const QString f = url.toLocalFile();
+    if (is_model_name(f) || is_sidecar_name(f) || f.endsWith(".png", Qt::CaseInsensitive)) {
+      event->acceptProposedAction();
+      return;
+    }
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls()) {
+    const QString f = url.toLocalFile();
+    if (f.endsWith(".png", Qt::CaseInsensitive)) {
+      library_->import_file(f);
+    } else if (is_model_name(f) || is_sidecar_name(f)) {
+      open(std::filesystem::path(f.toStdString()));
+      break;
+    }
+  }
+  event->acceptProposedAction();
+}
+
+void MainWindow::show_controls() {
+  QMessageBox::information(
+      this, tr("Controls"),
+      tr("<b>View</b><br>Orbit: middle drag, Alt+left drag, or left drag on empty space<br>"
+         "Pan: Shift+middle drag or Alt+middle drag<br>Zoom: wheel, right drag or Ctrl+middle "
+         "drag<br>"
+         "Frame all: F · Front/Right/Top: numpad 1/3/7 (Ctrl: opposite) · Perspective: numpad "
+         "5<br><br>"
+         "<b>Highlights</b><br>Move: drag the highlight (W)<br>Rotate: drag the ring, Ctrl+drag, "
+         "or the Rotate tool (E); Shift snaps to 15°<br>"
+         "Scale: drag the handles, the Scale tool (R), Shift+wheel (both), Ctrl+wheel (U), "
+         "Alt+wheel (V)<br>"
+         "Light: drag the disc at the upper right (Ctrl: behind)<br><br>"
+         "<b>Regions and painting</b><br>Pick part: G · Paint faces: B (Ctrl erases) · Paint "
+         "texture on the model: P<br>"
+         "Brush size: [ and ] or Ctrl+wheel · Texture painter: Ctrl+P<br><br>"
+         "<b>Layers</b><br>Add: Shift+A · Remove: Delete · Solo: S · Compare methods: C · "
+         "Outlines: O · Gizmos: H"));
+}
+
+void MainWindow::show_about() {
+  QMessageBox::about(
+      this, tr("About Glint Studio"),
+      tr("<b>Glint Studio %1</b><br>Stylized highlights for toon-shaded characters: projected "
+         "highlight textures placed by the maximal-intensity point and the principal curvature, "
+         "and "
+         "halfway-vector highlights (Anjyo &amp; Hiramitsu).")
+          .arg(GLINT_VERSION));
+}
+
+}  // namespace glint::ui

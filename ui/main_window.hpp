@@ -1,0 +1,117 @@
+#pragma once
+// Glint Studio's main window: the viewport (or the side-by-side compare view) in the middle,
+// dockable panels around it, menus and shortcuts, recent files, drag-and-drop, loading with
+// progress and cancel, and the status bar's frame figures. Layout and recent files persist.
+
+#include <filesystem>
+#include <optional>
+
+#include <QMainWindow>
+
+#include "document/mesh_loader.hpp"
+#include "document/studio_document.hpp"
+#include "painter/brush.hpp"
+#include "viewport/studio_viewport.hpp"
+
+class QAction;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QStackedWidget;
+class QToolButton;
+
+namespace glint::ui {
+
+class CompareView;
+class LayersPanel;
+class PropertiesPanel;
+class ScenePanel;
+class TextureLibraryPanel;
+class TexturePainter;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  MainWindow();
+  ~MainWindow() override;
+
+  // Opens a model or a sidecar off the UI thread; the current document stays until it is ready.
+  void open(const std::filesystem::path& file,
+            const std::optional<std::filesystem::path>& sidecar = {});
+  // The document Studio starts with: the demo character and one highlight placed on it.
+  void open_demo();
+  bool save();
+  bool save_as(const std::filesystem::path& sidecar);
+
+  StudioDocument& document() { return document_; }
+  MeshLoader& loader() { return loader_; }
+  StudioViewport* viewport() const { return viewport_; }
+  CompareView* compare_view() const { return compare_; }
+  LayersPanel* layers_panel() const { return layers_; }
+  PropertiesPanel* properties_panel() const { return properties_; }
+  TexturePainter* painter() const { return painter_; }
+  TextureLibraryPanel* texture_library() const { return library_; }
+  void set_compare(bool on);
+  void show_painter();
+  void set_tool(Tool tool);
+  // When set, errors are written here instead of shown in dialogs (tests, --screenshot).
+  void set_error_sink(std::function<void(const QString& title, const QString& text)> sink) {
+    error_sink_ = std::move(sink);
+  }
+  QString last_error() const { return last_error_; }
+  QString status_text() const;
+
+ Q_SIGNALS:
+  void document_ready();  // a model was opened (or failed to open: then the old one stays)
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void build_actions();
+  void build_docks();
+  void restore_settings();
+  void save_settings();
+  void show_error(const QString& title, const QString& text);
+  bool confirm_discard();
+  void open_dialog();
+  void model_loaded(std::shared_ptr<LoadedModel> model);
+  void load_failed(const QString& file, const QString& reason);
+  void add_recent(const QString& file);
+  void refresh_recent();
+  void update_title();
+  void update_stats(double frame_ms);
+  void show_controls();
+  void show_about();
+
+  StudioDocument document_;
+  MeshLoader loader_;
+  BrushSettings brush_;
+  QStackedWidget* central_ = nullptr;
+  StudioViewport* viewport_ = nullptr;
+  CompareView* compare_ = nullptr;
+  LayersPanel* layers_ = nullptr;
+  PropertiesPanel* properties_ = nullptr;
+  ScenePanel* scene_ = nullptr;
+  TextureLibraryPanel* library_ = nullptr;
+  TexturePainter* painter_ = nullptr;
+  QDockWidget* painter_dock_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QMenu* panels_menu_ = nullptr;
+  QAction* compare_action_ = nullptr;
+  QAction* outline_action_ = nullptr;
+  QAction* perspective_action_ = nullptr;
+  std::map<Tool, QAction*> tool_actions_;
+  QLabel *fps_label_, *stage_label_, *iou_label_, *model_label_;
+  QProgressBar* progress_;
+  QToolButton* cancel_;
+  std::function<void(const QString&, const QString&)> error_sink_;
+  QString last_error_;
+  bool frame_on_next_show_ = false;
+  bool first_frame_reported_ = false;
+};
+
+}  // namespace glint::ui

@@ -1,0 +1,38 @@
+#pragma once
+// The highlight layers of the document: add, remove, rename (double-click), reorder, hide
+// (the check box) and solo. Selecting a layer makes it the one the tools and panels edit.
+
+#include <QWidget>
+
+class QListWidget;
+class QListWidgetItem;
+class QToolButton;
+
+namespace glint::ui {
+
+class StudioDocument;
+
+class LayersPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit LayersPanel(StudioDocument& document, QWidget* parent = nullptr);
+  static constexpr int kMaxLayers = 4;  // what the renderer draws at once
+
+  void add_layer();
+  void remove_layer();
+  void move_layer(int by);
+  void toggle_solo();
+  QListWidget* list() const { return list_; }
+
+ private:
+  void refresh();
+  void item_changed(QListWidgetItem* item);
+
+  StudioDocument& document_;
+  QListWidget* list_;
+  QToolButton *add_, *remove_, *up_, *down_, *solo_;
+  bool refreshing_ = false;
+};
+
+}  // namespace glint::ui

@@ -1,0 +1,40 @@
+#pragma once
+// The highlight textures to pick from: the built-in shapes as thumbnails, the document's painted
+// and imported textures, and PNG import. Clicking a thumbnail gives it to the current layer.
+
+#include <QImage>
+#include <QWidget>
+
+#include "glint/render/image.hpp"
+
+class QListWidget;
+
+namespace glint::ui {
+
+class StudioDocument;
+
+QImage to_qimage(const Image& image);
+Image from_qimage(const QImage& image);
+// The texture over a dark checkerboard, as the thumbnails and the painter show it.
+QImage texture_preview(const Image& image, int size);
+
+class TextureLibraryPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit TextureLibraryPanel(StudioDocument& document, QWidget* parent = nullptr);
+  // Reads a PNG and gives it to the current layer; on failure shows why and changes nothing.
+  bool import_file(const QString& file);
+  void import_dialog();
+  QListWidget* list() const { return list_; }
+
+ private:
+  void refresh_document_textures();
+  void assign(const QString& id);
+
+  StudioDocument& document_;
+  QListWidget* list_;
+  int builtin_count_ = 0;
+};
+
+}  // namespace glint::ui

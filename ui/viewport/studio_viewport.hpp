@@ -1,0 +1,130 @@
+#pragma once
+// The 3-D view of Studio: the toon scene of a StudioDocument with the artist's tools on it.
+//   Navigation   MMB or Alt+LMB orbit, Shift+MMB or Alt+MMB pan, RMB/Ctrl+MMB or wheel zoom;
+//                LMB on empty space orbits too.
+//   Highlights   drag the footprint to move it over the surface (it follows the surface point
+//                under the cursor), the ring or Ctrl+drag to rotate it, the handles to scale it
+//                along u, v or both; Shift+wheel scales both, Ctrl+wheel u, Alt+wheel v.
+//   Light        drag the disc in the upper-right corner.
+//   Regions      click a part (its connected component) or paint faces (Ctrl erases).
+//   Texture      paint into the current layer's texture through its projector.
+// Every edit goes through the document (undoable); the viewport only redraws on request.
+
+#include <memory>
+#include <optional>
+
+#include <QPointF>
+
+#include "glint/geometry/surface_pick.hpp"
+#include "glint/render/camera_navigation.hpp"
+
+#include "document/scene_controller.hpp"
+#include "painter/brush.hpp"
+#include "viewport/projector_gizmo.hpp"
+#include "viewport/viewport_overlay.hpp"
+#include "viewport/vtk_viewport.hpp"
+
+class vtkCamera;
+class vtkRenderer;
+
+namespace glint::ui {
+
+class StudioDocument;
+
+enum class Tool { Move, Rotate, Scale, PickRegion, PaintRegion, PaintTexture };
+QString tool_name(Tool tool);
+
+class StudioViewport : public VtkViewport {
+  Q_OBJECT
+
+ public:
+  // With `camera`, the view shares that camera (linked views).
+  StudioViewport(StudioDocument& document, BrushSettings& brush, QWidget* parent = nullptr,
+                 vtkCamera* camera = nullptr);
+  ~StudioViewport() override;
+
+  SceneController& scene() { return *scene_; }
+  vtkRenderer* renderer();
+  vtkCamera* camera();
+
+  void set_tool(Tool tool);
+  Tool tool() const { return tool_; }
+  void set_gizmos_visible(bool visible);
+  void set_caption(const QString& caption);
+  void set_outline(const QImage& outline);
+
+  void frame_all();
+  void standard_view(StandardView view);
+  void set_perspective(bool perspective);
+  // Tells every view showing this camera that it moved.
+  void camera_moved();
+
+  // Geometry helpers, in logical widget pixels (y down).
+  glm::vec2 to_screen(const glm::vec3& world) const;
+  Ray cursor_ray(const QPointF& p) const;
+  std::optional<SurfaceHit> pick(const QPointF& p) const;
+  // The on-screen handles of the current layer, as last drawn.
+  const std::optional<ProjectorGizmo>& projector_gizmo() const { return overlay_state_.projector; }
+  const LightGizmo& light_gizmo() const { return overlay_state_.light; }
+
+ Q_SIGNALS:
+  void camera_changed();
+  void status_message(const QString& message);
+
+ protected:
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+
+ private:
+  enum class Drag {
+    None,
+    Orbit,
+    Pan,
+    Zoom,
+    Translate,
+    Rotate,
+    ScaleU,
+    ScaleV,
+    ScaleUniform,
+    Light,
+    PaintRegion,
+    PaintTexture
+  };
+  void after_frame();
+  void update_overlay();
+  CameraAxes camera_axes() const;
+  float world_per_pixel(const glm::vec3& at) const;
+  bool current_projected_layer(const SolvedLayer** solved) const;
+  void start_edit_drag(Drag drag, const QPointF& p);
+  void continue_edit_drag(const QPointF& p, Qt::KeyboardModifiers modifiers);
+  void paint_region_at(const QPointF& p, bool erase);
+  void paint_texture_at(const QPointF& p);
+  void pick_region_at(const QPointF& p);
+  void finish_drag();
+
+  StudioDocument& document_;
+  BrushSettings& brush_;
+  std::unique_ptr<SceneController> scene_;
+  ViewportOverlay* overlay_ = nullptr;
+  OverlayState overlay_state_;
+  Tool tool_ = Tool::Move;
+  bool gizmos_visible_ = true;
+
+  Drag drag_ = Drag::None;
+  QPointF press_pos_, last_pos_;
+  // Highlight drags: the state when the drag began.
+  ProjectorFrame drag_automatic_, drag_frame_;
+  ProjectorOffsets drag_offsets_;
+  glm::vec3 drag_point_{0.f};
+  float drag_angle_ = 0.f;
+  int drag_layer_ = -1;
+  std::unique_ptr<BrushStroke> stroke_;
+  std::string stroke_texture_;
+  std::vector<Index> stroke_faces_;
+};
+
+}  // namespace glint::ui
