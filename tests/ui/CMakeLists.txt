@@ -1,0 +1,28 @@
+# UI tests: Qt Test drives the real Studio window; they need an X display (Xvfb in CI).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+set(CMAKE_AUTOMOC ON)
+
+add_executable(glint_ui_tests test_studio.cpp studio_fixture.cpp)
+target_include_directories(glint_ui_tests PRIVATE .)
+target_link_libraries(glint_ui_tests PRIVATE glint::ui glint_test_support Qt6::Test)
+glint_target_defaults(glint_ui_tests)
+vtk_module_autoinit(TARGETS glint_ui_tests MODULES ${VTK_LIBRARIES})
+
+# One CTest entry per test function.
+set(glint_ui_test_functions
+  opensDemoWithOneLayerPlaced
+  dragMovesHighlightOverSurfaceAndUndoRestores
+  rotateWithRingAndModifierDrag
+  scaleWithHandlesAndWheel
+  numericFieldsEditTheSameValues
+  brokenFilesShowTheReasonAndKeepTheDocument
+  paintingInThePainterChangesTheTextureWithItsOwnUndo
+  paintingOnTheModelLandsInTheTextureThroughTheProjector
+  layersOnDifferentPartsWithRegions
+  saveQuitReopenFindsEverything
+  compareViewMeasuresCoverage)
+foreach(fn IN LISTS glint_ui_test_functions)
+  add_test(NAME Studio.${fn} COMMAND glint_ui_tests ${fn})
+  set_tests_properties(Studio.${fn} PROPERTIES LABELS ui TIMEOUT 300
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()

@@ -1,0 +1,59 @@
+#pragma once
+// Drives the real Studio window in tests: opens files synchronously, renders and grabs the
+// viewport's framebuffer, finds the highlight's pixels, and sends mouse drags and wheel turns
+// the way a user's hand would (press, several moves with the button held, release).
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include <QImage>
+#include <QPointF>
+
+#include "main_window.hpp"
+
+namespace glint::test {
+
+// A highlight drawn in pure green so that its pixels can be told from the toon shading.
+inline const glm::vec3 kMarkerColor{0.f, 1.f, 0.f};
+
+struct Blob {
+  std::size_t pixels = 0;
+  QPointF centroid;
+};
+
+// The green pixels of a grabbed frame (logical pixels when the frame is device-sized).
+Blob green_blob(const QImage& frame, double pixel_ratio = 1.0);
+std::size_t changed_pixels(const QImage& a, const QImage& b, int tolerance = 24);
+
+class StudioFixture {
+ public:
+  StudioFixture();
+  ~StudioFixture();
+  ui::MainWindow& window() { return *window_; }
+  ui::StudioDocument& document() { return window_->document(); }
+  ui::StudioViewport& viewport() { return *window_->viewport(); }
+
+  // Opens and waits; false when the load failed (last_error() says why).
+  bool open(const std::filesystem::path& file,
+            const std::optional<std::filesystem::path>& sidecar = {});
+  QImage grab();  // renders the main viewport now and returns its framebuffer
+  // Makes layer `index` a green marker (undoable edit, then the undo history is cleared).
+  void mark_layer(int index);
+
+  std::optional<QString> error_title, error_text;
+
+ private:
+  std::unique_ptr<ui::MainWindow> window_;
+};
+
+void drag(QWidget* widget, QPointF from, QPointF to, Qt::MouseButton button = Qt::LeftButton,
+          Qt::KeyboardModifiers modifiers = Qt::NoModifier, int steps = 12);
+void wheel(QWidget* widget, QPointF at, int notches,
+           Qt::KeyboardModifiers modifiers = Qt::NoModifier);
+QPointF qt(const glm::vec2& p);
+
+// Two unit spheres two apart along x: two connected components (0 at x < 0, 1 at x > 0).
+std::filesystem::path write_two_spheres(const std::filesystem::path& dir);
+
+}  // namespace glint::test

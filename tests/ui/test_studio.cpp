@@ -1,0 +1,434 @@
+// Drives Glint Studio's real window under X (Xvfb in CI): every check reads the document's values
+// and the pixels of the viewport's framebuffer.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QListWidget>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <glm/geometric.hpp>
+
+#include "glint/geometry/sidecar.hpp"
+#include "glint/render/highlight_textures.hpp"
+
+#include "compare/compare_view.hpp"
+#include "painter/texture_canvas.hpp"
+#include "painter/texture_painter.hpp"
+#include "panels/layers_panel.hpp"
+#include "panels/properties_panel.hpp"
+#include "panels/widgets.hpp"
+#include "studio_fixture.hpp"
+
+using namespace glint;
+using namespace glint::test;
+using glint::ui::ProjectorGizmo;
+
+namespace {
+
+const std::filesystem::path kBear = std::filesystem::path(GLINT_MODELS_DIR) / "cgal/bear.off";
+const std::filesystem::path kBadData = std::filesystem::path(GLINT_TEST_DATA_DIR) / "bad";
+
+double distance(QPointF a, QPointF b) {
+  return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
+
+std::size_t differing_pixels(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) return std::size_t(-1);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4)
+    n += std::memcmp(&a.rgba[i], &b.rgba[i], 4) != 0;
+  return n;
+}
+
+}  // namespace
+
+class StudioTest : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir scratch_;
+  std::filesystem::path dir() const { return scratch_.path().toStdString(); }
+  // The bear with a fresh document saved in the scratch folder.
+  bool open_bear(StudioFixture& f, const char* name = "bear.glint.json") {
+    return f.open(kBear, dir() / name);
+  }
+
+ private Q_SLOTS:
+  void initTestCase() {
+    QVERIFY(scratch_.isValid());
+    QVERIFY2(std::filesystem::exists(kBear), "run scripts/fetch-models.sh");
+  }
+
+  void opensDemoWithOneLayerPlaced() {
+    StudioFixture f;
+    f.window().open_demo();
+    f.window().loader().wait(120000);
+    QVERIFY(f.document().has_model());
+    QCOMPARE(f.document().highlights().layers.size(), std::size_t(1));
+    f.mark_layer(0);
+    const Blob blob = green_blob(f.grab(), f.viewport().pixel_ratio());
+    QVERIFY2(blob.pixels > 100, qPrintable(QString("highlight pixels: %1").arg(blob.pixels)));
+    QVERIFY(f.viewport().projector_gizmo().has_value());
+  }
+
+  void dragMovesHighlightOverSurfaceAndUndoRestores() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.mark_layer(0);
+    const Blob before = green_blob(f.grab(), f.viewport().pixel_ratio());
+    QVERIFY(before.pixels > 100);
+    const ProjectorGizmo g0 = *f.viewport().projector_gizmo();
+    // The rendered highlight is where the gizmo says (the star is symmetric about its centre).
+    QVERIFY2(distance(before.centroid, qt(g0.center)) < 3.0, "highlight not under its gizmo");
+
+    const QPointF from = qt(g0.center), to = from + QPointF(36, 24);
+    drag(&f.viewport(), from, to);
+    const ProjectorOffsets& o = f.document().highlights().layers[0].offsets;
+    QVERIFY(std::abs(o.translate_u) + std::abs(o.translate_v) > 0.05f);
+    QCOMPARE(f.document().undo_stack()->count(), 1);  // one drag, one step
+
+    const Blob after = green_blob(f.grab(), f.viewport().pixel_ratio());
+    const ProjectorGizmo g1 = *f.viewport().projector_gizmo();
+    // Pixels follow the projector's centre exactly ...
+    QVERIFY2(distance(after.centroid, qt(g1.center)) < 3.0,
+             "highlight pixels did not follow the projector");
+    QVERIFY(distance(after.centroid, before.centroid) > 20.0);
+    // ... and the centre follows the cursor, up to the surface's bend over the move: the
+    // translation is the grabbed point's motion projected into the projector's plane.
+    QVERIFY2(distance(qt(g1.center), to) < 0.35 * distance(from, to),
+             qPrintable(QString("centre %1,%2 cursor %3,%4")
+                            .arg(g1.center.x)
+                            .arg(g1.center.y)
+                            .arg(to.x())
+                            .arg(to.y())));
+
+    f.document().undo_stack()->undo();
+    QCOMPARE(f.document().highlights().layers[0].offsets, ProjectorOffsets{});
+    const Blob undone = green_blob(f.grab(), f.viewport().pixel_ratio());
+    QCOMPARE(undone.pixels, before.pixels);
+    QVERIFY(distance(undone.centroid, before.centroid) < 0.01);
+    f.document().undo_stack()->redo();
+    QVERIFY(std::abs(f.document().highlights().layers[0].offsets.translate_u - o.translate_u)
+            < 1e-6f);
+  }
+
+  void rotateWithRingAndModifierDrag() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.mark_layer(0);
+    const QImage before = f.grab();
+    const ProjectorGizmo g = *f.viewport().projector_gizmo();
+    // A quarter turn counter-clockwise on screen along the ring.
+    const QPointF c = qt(g.center);
+    const QPointF start = c + QPointF(g.ring_radius, 0), end = c + QPointF(0, -g.ring_radius);
+    drag(&f.viewport(), start, end);
+    const float rotation = f.document().highlights().layers[0].offsets.rotation;
+    QVERIFY2(std::abs(std::abs(rotation) - float(M_PI / 2)) < 0.02f,
+             qPrintable(QString::number(rotation)));
+    // The texture turns the way the cursor did, as the viewer sees it.
+    QCOMPARE(rotation > 0, g.orientation > 0);
+    const QImage turned = f.grab();
+    QVERIFY(changed_pixels(before, turned) > 50);  // a star is not symmetric under 90°
+    QCOMPARE(green_blob(turned).pixels > 0, true);
+
+    f.document().undo_stack()->undo();
+    QCOMPARE(f.document().highlights().layers[0].offsets.rotation, 0.f);
+    QCOMPARE(changed_pixels(before, f.grab(), 0), std::size_t(0));
+
+    // Ctrl+drag on the footprint rotates too (any tool).
+    const QPointF body = c + QPointF(6, 0);
+    drag(&f.viewport(), body, c + QPointF(0, -6), Qt::LeftButton, Qt::ControlModifier);
+    QVERIFY(std::abs(f.document().highlights().layers[0].offsets.rotation) > 0.5f);
+    QCOMPARE(f.document().highlights().layers[0].offsets.translate_u, 0.f);
+  }
+
+  void scaleWithHandlesAndWheel() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.mark_layer(0);
+    const Blob before = green_blob(f.grab(), f.viewport().pixel_ratio());
+    const ProjectorGizmo g = *f.viewport().projector_gizmo();
+    const QPointF c = qt(g.center), corner = qt(g.handle_uniform);
+    drag(&f.viewport(), corner, c + 1.5 * (corner - c));
+    const ProjectorOffsets o = f.document().highlights().layers[0].offsets;
+    QVERIFY2(std::abs(o.scale_u - 1.5f) < 0.02f && std::abs(o.scale_v - 1.5f) < 0.02f,
+             qPrintable(QString("%1 %2").arg(o.scale_u).arg(o.scale_v)));
+    const Blob bigger = green_blob(f.grab(), f.viewport().pixel_ratio());
+    // Area grows with the square of the scale on a gently curved patch (±20 % for the bend).
+    const double ratio = double(bigger.pixels) / double(before.pixels);
+    QVERIFY2(std::abs(ratio - 2.25) < 0.45, qPrintable(QString::number(ratio)));
+    f.document().undo_stack()->undo();
+
+    // One axis alone.
+    const ProjectorGizmo g2 = *f.viewport().projector_gizmo();
+    const QPointF hu = qt(g2.handle_u);
+    drag(&f.viewport(), hu, c + 2.0 * (hu - qt(g2.center)));
+    QVERIFY(std::abs(f.document().highlights().layers[0].offsets.scale_u - 2.f) < 0.03f);
+    QCOMPARE(f.document().highlights().layers[0].offsets.scale_v, 1.f);
+    f.document().undo_stack()->undo();
+
+    // Shift+wheel scales both by 1.1 per notch, Ctrl+wheel u only.
+    wheel(&f.viewport(), c, 2, Qt::ShiftModifier);
+    QVERIFY(std::abs(f.document().highlights().layers[0].offsets.scale_u - 1.21f) < 1e-4f);
+    QVERIFY(std::abs(f.document().highlights().layers[0].offsets.scale_v - 1.21f) < 1e-4f);
+    wheel(&f.viewport(), c, -1, Qt::ControlModifier);
+    QVERIFY(std::abs(f.document().highlights().layers[0].offsets.scale_u - 1.21f / 1.1f) < 1e-4f);
+    QVERIFY(std::abs(f.document().highlights().layers[0].offsets.scale_v - 1.21f) < 1e-4f);
+  }
+
+  void numericFieldsEditTheSameValues() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    ui::SliderField* field = f.window().properties_panel()->field("translate_u");
+    QVERIFY(field);
+    field->spin_box()->setValue(0.5);
+    QCOMPARE(f.document().highlights().layers[0].offsets.translate_u, 0.5f);
+    drag(&f.viewport(), qt(f.viewport().projector_gizmo()->center),
+         qt(f.viewport().projector_gizmo()->center) + QPointF(0, 30));
+    QTRY_COMPARE(float(field->value()),
+                 std::round(f.document().highlights().layers[0].offsets.translate_u * 1000) / 1000);
+    f.document().undo_stack()->undo();
+    f.document().undo_stack()->undo();
+    QCOMPARE(field->value(), 0.0);
+  }
+
+  void brokenFilesShowTheReasonAndKeepTheDocument() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.document().edit_layer(0, "Rename", [](HighlightLayer& l) { l.name = "Kept"; });
+    const HighlightDocument kept = f.document().highlights();
+    for (const char* name :
+         {"truncated_faces.off", "nan.off", "huge_claim.ply", "no_faces.obj", "missing.obj"}) {
+      const std::filesystem::path bad = kBadData / name;
+      QVERIFY(!f.open(bad));
+      QVERIFY(f.error_text.has_value());
+      QVERIFY2(f.error_text->contains(QString::fromStdString(bad.filename().string())),
+               qPrintable(*f.error_text));
+      QVERIFY2(f.error_text->split("\n\n").value(1).size() > 5,
+               qPrintable(*f.error_text));  // a reason
+      QCOMPARE(f.document().model().path, kBear);
+      QVERIFY(f.document().highlights() == kept);
+      QVERIFY(f.document().modified());
+      QVERIFY(green_blob(f.grab()).pixels == 0);  // still renders (the layer is not green)
+    }
+    // A broken highlight document: the model opens, the problem is named, nothing is overwritten.
+    const std::filesystem::path model = dir() / "broken_doc.off";
+    std::filesystem::copy_file(kBear, model, std::filesystem::copy_options::overwrite_existing);
+    const std::filesystem::path sidecar = sidecar_path_for(model);
+    {
+      std::ofstream(sidecar)
+          << "{\"format\": \"glint-highlights\", \"version\": 1, \"layers\": [tru";
+    }
+    QVERIFY(!f.open(model));
+    QVERIFY2(f.error_text->contains("broken_doc.off.glint.json"), qPrintable(*f.error_text));
+    QCOMPARE(f.document().model().path, model);
+    QVERIFY(std::filesystem::file_size(sidecar) > 0);
+  }
+
+  void paintingInThePainterChangesTheTextureWithItsOwnUndo() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.window().show_painter();
+    QApplication::processEvents();
+    ui::TexturePainter* painter = f.window().painter();
+    ui::TextureCanvas* canvas = painter->canvas();
+    QVERIFY(canvas->isVisible());
+    painter->brush().color = {1.f, 0.2f, 0.2f};
+    painter->brush().radius = 10.f;
+    const Image builtin = make_builtin_texture("star");
+    const QRectF r = canvas->image_rect();
+    drag(canvas, r.topLeft() + QPointF(r.width() * 0.1, r.height() * 0.1),
+         r.topLeft() + QPointF(r.width() * 0.4, r.height() * 0.1));
+    const std::string id = f.document().highlights().layers[0].texture;
+    QVERIFY2(!ui::TextureStore::is_builtin(id), id.c_str());
+    const Image painted = *f.document().textures().find(id);
+    // A 10-pixel brush over 30 % of a 256-pixel texture: several hundred changed pixels.
+    QVERIFY2(differing_pixels(painted, builtin) > 800,
+             qPrintable(QString::number(differing_pixels(painted, builtin))));
+    QVERIFY(f.document().textures().unsaved(id));
+    QCOMPARE(painter->undo_stack()->count(), 1);
+    painter->undo_stack()->undo();
+    QCOMPARE(differing_pixels(*f.document().textures().find(id), builtin), std::size_t(0));
+    painter->undo_stack()->redo();
+    QCOMPARE(differing_pixels(*f.document().textures().find(id), painted), std::size_t(0));
+    // Fill and clear.
+    painter->clear();
+    QCOMPARE(f.document().textures().find(id)->pixel(128, 128)[3], std::uint8_t(0));
+    painter->fill();
+    QCOMPARE(f.document().textures().find(id)->pixel(3, 3)[3], std::uint8_t(255));
+    painter->undo_stack()->undo();
+    painter->undo_stack()->undo();
+    QCOMPARE(differing_pixels(*f.document().textures().find(id), painted), std::size_t(0));
+  }
+
+  void paintingOnTheModelLandsInTheTextureThroughTheProjector() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.mark_layer(0);
+    f.window().painter()->new_texture(256);  // transparent: nothing shows yet
+    QCOMPARE(green_blob(f.grab()).pixels, std::size_t(0));
+    const std::string id = f.document().highlights().layers[0].texture;
+    f.window().set_tool(ui::Tool::PaintTexture);
+    const ProjectorGizmo g = *f.viewport().projector_gizmo();
+    const QPointF c = qt(g.center);
+    const int undo_before = f.document().undo_stack()->count();
+    drag(&f.viewport(), c - QPointF(20, 0), c + QPointF(20, 0));
+    QCOMPARE(f.document().undo_stack()->count(), undo_before + 1);
+    const Image* texture = f.document().textures().find(id);
+    std::size_t painted = 0;
+    for (std::size_t i = 3; i < texture->rgba.size(); i += 4)
+      painted += texture->rgba[i] > 0;
+    QVERIFY2(painted > 200, qPrintable(QString::number(painted)));
+    // The stroke shows where it was painted: centred on the cursor's path.
+    const Blob stroke = green_blob(f.grab(), f.viewport().pixel_ratio());
+    QVERIFY2(stroke.pixels > 200, qPrintable(QString::number(stroke.pixels)));
+    QVERIFY2(distance(stroke.centroid, c) < 6.0,
+             qPrintable(QString("%1,%2").arg(stroke.centroid.x()).arg(stroke.centroid.y())));
+    f.document().undo_stack()->undo();
+    QCOMPARE(green_blob(f.grab()).pixels, std::size_t(0));
+  }
+
+  void layersOnDifferentPartsWithRegions() {
+    StudioFixture f;
+    QVERIFY(f.open(write_two_spheres(dir()), dir() / "two.glint.json"));
+    f.viewport().frame_all();
+    ui::LayersPanel* layers = f.window().layers_panel();
+    layers->add_layer();
+    QCOMPARE(f.document().highlights().layers.size(), std::size_t(2));
+    QCOMPARE(f.document().current_layer(), 1);
+    f.grab();
+    // Pick the right sphere for layer 1 and the left one for layer 0.
+    f.window().set_tool(ui::Tool::PickRegion);
+    const QPointF left = qt(f.viewport().to_screen({-1.5f, 0.f, 0.6f})),
+                  right = qt(f.viewport().to_screen({1.5f, 0.f, 0.6f}));
+    drag(&f.viewport(), right, right, Qt::LeftButton, Qt::NoModifier, 1);
+    f.document().set_current_layer(0);
+    drag(&f.viewport(), left, left, Qt::LeftButton, Qt::NoModifier, 1);
+    const auto& ls = f.document().highlights().layers;
+    QCOMPARE(ls[0].region.kind, LayerRegion::Kind::Component);
+    QCOMPARE(ls[1].region.kind, LayerRegion::Kind::Component);
+    QVERIFY(ls[0].region.component != ls[1].region.component);
+    f.grab();
+    const SolvedLayer* a = f.viewport().scene().solved_layer(0);
+    const SolvedLayer* b = f.viewport().scene().solved_layer(1);
+    QVERIFY(a && a->found && b && b->found);
+    QVERIFY2(a->maximum.position.x < 0.f && b->maximum.position.x > 0.f,
+             "maxima not on their parts");
+
+    // Hide, solo and reorder, each undoable.
+    f.mark_layer(0);
+    f.mark_layer(1);
+    const Blob both = green_blob(f.grab());
+    layers->list()->item(1)->setCheckState(Qt::Unchecked);
+    QVERIFY(!f.document().highlights().layers[1].visible);
+    const Blob one = green_blob(f.grab());
+    QVERIFY(one.pixels > 50 && one.pixels < both.pixels);
+    QVERIFY(one.centroid.x() < qt(f.viewport().to_screen({0.f, 0.f, 0.f})).x());
+    f.document().undo_stack()->undo();
+    QVERIFY(f.document().highlights().layers[1].visible);
+    f.document().set_current_layer(1);
+    layers->toggle_solo();
+    const Blob solo = green_blob(f.grab());
+    QVERIFY(solo.centroid.x() > qt(f.viewport().to_screen({0.f, 0.f, 0.f})).x());
+    layers->toggle_solo();
+    const std::string first = f.document().highlights().layers[0].name;
+    layers->move_layer(-1);
+    QCOMPARE(f.document().highlights().layers[1].name, first);
+    f.document().undo_stack()->undo();
+    QCOMPARE(f.document().highlights().layers[0].name, first);
+
+    // Paint a face region on the left sphere: only its faces, and erasing removes them.
+    f.document().set_current_layer(0);
+    f.window().set_tool(ui::Tool::PaintRegion);
+    drag(&f.viewport(), left - QPointF(10, 0), left + QPointF(10, 0));
+    const LayerRegion painted = f.document().highlights().layers[0].region;
+    QCOMPARE(painted.kind, LayerRegion::Kind::Faces);
+    QVERIFY(painted.faces.size() > 10);
+    const auto& component = f.document().surface().topology().face_component;
+    const Index left_part = component[painted.faces.front()];
+    for (std::uint32_t face : painted.faces)
+      QCOMPARE(component[face], left_part);
+    drag(&f.viewport(), left - QPointF(10, 0), left + QPointF(10, 0), Qt::LeftButton,
+         Qt::ControlModifier);
+    QCOMPARE(f.document().highlights().layers[0].region.kind, LayerRegion::Kind::Whole);
+  }
+
+  void saveQuitReopenFindsEverything() {
+    const std::filesystem::path folder = dir() / "roundtrip";
+    std::filesystem::create_directories(folder);
+    const std::filesystem::path model = folder / "bear.off";
+    std::filesystem::copy_file(kBear, model, std::filesystem::copy_options::overwrite_existing);
+    HighlightDocument saved;
+    Image painted;
+    {
+      StudioFixture f;
+      QVERIFY(f.open(model));
+      f.window().layers_panel()->add_layer();
+      drag(&f.viewport(), qt(f.viewport().projector_gizmo()->center),
+           qt(f.viewport().projector_gizmo()->center) + QPointF(15, 10));
+      f.window().painter()->new_texture(128);
+      f.window().painter()->fill();
+      f.document().edit_layer(1, "Tweak", [](HighlightLayer& l) {
+        l.offsets.rotation = 0.3f;
+        l.region.kind = LayerRegion::Kind::Faces;
+        l.region.faces = {1, 2, 3, 50};
+      });
+      QVERIFY(f.document().modified());
+      QVERIFY(f.window().isWindowModified());
+      QVERIFY(f.window().save());
+      QVERIFY(!f.document().modified());
+      QVERIFY(!f.window().isWindowModified());
+      saved = f.document().highlights();
+      painted = *f.document().textures().find(saved.layers[1].texture);
+      QVERIFY(std::filesystem::exists(folder / saved.layers[1].texture));
+      QCOMPARE(saved.layers[1].texture.rfind("bear.textures/", 0), std::size_t(0));
+    }
+    StudioFixture g;
+    QVERIFY2(g.open(sidecar_path_for(model)), qPrintable(g.error_text.value_or("")));
+    QCOMPARE(g.document().model().path, model);
+    QVERIFY(g.document().highlights().layers == saved.layers);
+    // Directions are normalised again on reading: equal to float rounding.
+    QVERIFY(glm::length(g.document().highlights().light.vector - saved.light.vector) < 1e-6f);
+    QCOMPARE(differing_pixels(*g.document().textures().find(saved.layers[1].texture), painted),
+             std::size_t(0));
+    QVERIFY(!g.document().modified());
+  }
+
+  void compareViewMeasuresCoverage() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.window().set_compare(true);
+    QApplication::processEvents();
+    f.window().compare_view()->measure();
+    const auto& m = f.window().compare_view()->last();
+    QVERIFY(m.has_value());
+    QVERIFY(m->projected_pixels > 50 && m->halfway_pixels > 50);
+    const double expected =
+        double(m->both_pixels) / double(m->projected_pixels + m->halfway_pixels - m->both_pixels);
+    QCOMPARE(m->iou, expected);
+    QVERIFY(f.window().status_text().contains(QString("IoU %1").arg(m->iou, 0, 'f', 3)));
+    // The halfway method's highlight grows as its threshold drops; so does its mask.
+    const std::size_t halfway = m->halfway_pixels;
+    f.document().edit_layer(0, "Threshold", [](HighlightLayer& l) { l.threshold = 0.85f; });
+    f.window().compare_view()->measure();
+    QVERIFY(f.window().compare_view()->last()->halfway_pixels > halfway);
+  }
+};
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(glint::ui::VtkViewport::surface_format());
+  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  QApplication app(argc, argv);
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication::setOrganizationName("GlintTest");
+  StudioTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_studio.moc"
