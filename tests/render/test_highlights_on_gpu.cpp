@@ -62,6 +62,48 @@ TEST(ProjectedHighlight, LandsOnTheMaximalIntensityPoint) {
   }
 }
 
+// An opaque texture (a painted highlight filled to its edges) covers exactly the projector's
+// footprint: outside [0,1]² the sampler answers with a transparent border, never the edge texels.
+TEST(ProjectedHighlight, OpaqueTextureCoversOnlyItsFootprint) {
+  const Surface s(make_icosphere(5, 1.0));
+  const CurvatureField& c = s.curvature({});
+  RenderedScene r(s, c, kSize, kSize, CameraSetup::orthographic({0, 0, 1}));
+  const Illumination il{Light::directional({0.3f, 0.4f, 1.f}), r.scene.viewer()};
+  r.scene.set_light(il.light);
+  MaximaFinder finder;
+  const auto& maxima = finder.find(s, il);
+  ASSERT_EQ(maxima.size(), 1u);
+  ProjectorOptions options;
+  options.radius = 0.15;
+  RenderLayer layer;
+  layer.projector = make_projector(maxima[0], c, s, options);
+  const Image opaque = make_image(64, 64, 255, 255, 255, 255);
+  layer.texture = &opaque;
+  r.scene.set_layers({&layer, 1});
+  const Image gpu = r.render_mask();
+  const TriangleMesh& m = s.mesh();
+  const Image cpu = rasterize_mask(m, r.raster(), [&](Index f, const glm::dvec3& b) {
+    const glm::uvec3 t = m.triangles[f];
+    glm::vec3 p(0.f), n(0.f);
+    for (int k = 0; k < 3; ++k) {
+      p += float(b[k]) * m.positions[t[k]];
+      n += float(b[k]) * s.vertex_normals()[t[k]];
+    }
+    return projector_covers(layer.projector, p, n);
+  });
+  std::size_t lit = 0, lit_gpu = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      lit += covered(cpu, x, y);
+      lit_gpu += covered(gpu, x, y);
+    }
+  EXPECT_GT(lit, 200u);
+  EXPECT_LT(lit_gpu, std::size_t(kSize * kSize / 8))
+      << "the texture's edge smeared over the sphere";
+  // Only the footprint's one-pixel rim may differ (linear filtering against the border).
+  EXPECT_GE(intersection_over_union(gpu, cpu), 0.95);
+}
+
 struct OperatorCase {
   const char* name;
   AnjyoParams params;
