@@ -21,8 +21,10 @@ add_library(glint_ui STATIC
   panels/scene_panel.cpp
   panels/texture_library_panel.cpp
   panels/widgets.cpp
+  theme.cpp
   viewport/light_gizmo.cpp
   viewport/projector_gizmo.cpp
+  viewport/region_overlay.cpp
   viewport/studio_viewport.cpp
   viewport/viewport_overlay.cpp
   viewport/vtk_viewport.cpp

@@ -9,8 +9,6 @@
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QPainter>
-#include <QPalette>
-#include <QStyleFactory>
 #include <QSurfaceFormat>
 #include <QTimer>
 
@@ -20,33 +18,10 @@
 #include "compare/compare_view.hpp"
 #include "main_window.hpp"
 #include "panels/texture_library_panel.hpp"
+#include "theme.hpp"
 #include "viewport/vtk_viewport.hpp"
 
 namespace {
-
-void use_dark_theme(QApplication& app) {
-  app.setStyle(QStyleFactory::create("Fusion"));
-  QPalette p;
-  const QColor window(45, 46, 51), base(32, 33, 37), text(222, 222, 228), accent(232, 150, 40);
-  p.setColor(QPalette::Window, window);
-  p.setColor(QPalette::WindowText, text);
-  p.setColor(QPalette::Base, base);
-  p.setColor(QPalette::AlternateBase, window);
-  p.setColor(QPalette::ToolTipBase, QColor(60, 61, 68));
-  p.setColor(QPalette::ToolTipText, text);
-  p.setColor(QPalette::PlaceholderText, QColor(130, 130, 138));
-  p.setColor(QPalette::Text, text);
-  p.setColor(QPalette::Button, QColor(58, 59, 65));
-  p.setColor(QPalette::ButtonText, text);
-  p.setColor(QPalette::BrightText, Qt::white);
-  p.setColor(QPalette::Highlight, accent);
-  p.setColor(QPalette::HighlightedText, QColor(20, 20, 20));
-  p.setColor(QPalette::Link, accent);
-  p.setColor(QPalette::Disabled, QPalette::Text, QColor(120, 120, 126));
-  p.setColor(QPalette::Disabled, QPalette::ButtonText, QColor(120, 120, 126));
-  p.setColor(QPalette::Disabled, QPalette::WindowText, QColor(120, 120, 126));
-  app.setPalette(p);
-}
 
 QIcon app_icon() {
   const glint::Image star = glint::make_builtin_texture("sparkle", 128);
@@ -102,7 +77,7 @@ int main(int argc, char** argv) {
   parser.addOptions({sidecar, screenshot, size, compare, painter, timings});
   parser.process(app);
 
-  use_dark_theme(app);
+  glint::ui::use_studio_theme(app);
   app.setWindowIcon(app_icon());
   glint::ui::MainWindow window;
   const bool unattended = parser.isSet(screenshot);

@@ -27,6 +27,7 @@
 #include "glint/render/toon_renderer.hpp"
 
 #include "bench_models.hpp"
+#include "bench_vtk.hpp"
 
 namespace glint::bench {
 namespace {
@@ -45,8 +46,6 @@ const Surface& surface_for(std::int64_t which) {
   }
   return *surfaces[which];
 }
-
-vtkSmartPointer<vtkPolyData> plain_polydata(const TriangleMesh& m, const Array<glm::vec3>& normals);
 
 // range(1): 0 the full look (toon + two projected highlights + silhouettes), 1 toon only,
 // 2 toon + silhouettes, 3 toon + two projected highlights: where the time goes.
@@ -111,29 +110,6 @@ void BM_FrameVtkPhong(benchmark::State& state) {
     window.window()->WaitForCompletion();
   }
   state.counters["faces"] = double(s.mesh().face_count());
-}
-
-vtkSmartPointer<vtkPolyData> plain_polydata(const TriangleMesh& m,
-                                            const Array<glm::vec3>& normals) {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToFloat();
-  for (const glm::vec3& p : m.positions)
-    points->InsertNextPoint(p.x, p.y, p.z);
-  vtkNew<vtkCellArray> polys;
-  for (const glm::uvec3& t : m.triangles) {
-    const vtkIdType ids[3] = {t.x, t.y, t.z};
-    polys->InsertNextCell(3, ids);
-  }
-  vtkNew<vtkFloatArray> n;
-  n->SetNumberOfComponents(3);
-  n->SetName("Normals");
-  for (const glm::vec3& v : normals)
-    n->InsertNextTuple3(v.x, v.y, v.z);
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  pd->GetPointData()->SetNormals(n);
-  return pd;
 }
 
 glm::vec3 orbit(std::int64_t frame, const BoundingBox& box) {

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QStandardPaths>
@@ -24,6 +25,7 @@
 #include "panels/properties_panel.hpp"
 #include "panels/widgets.hpp"
 #include "studio_fixture.hpp"
+#include "theme.hpp"
 
 using namespace glint;
 using namespace glint::test;
@@ -314,6 +316,8 @@ class StudioTest : public QObject {
     QCOMPARE(ls[0].region.kind, LayerRegion::Kind::Component);
     QCOMPARE(ls[1].region.kind, LayerRegion::Kind::Component);
     QVERIFY(ls[0].region.component != ls[1].region.component);
+    // The region tool tints the current layer's part: all faces of one sphere.
+    QCOMPARE(f.viewport().region_faces_shown(), f.document().surface().mesh().face_count() / 2);
     f.grab();
     const SolvedLayer* a = f.viewport().scene().solved_layer(0);
     const SolvedLayer* b = f.viewport().scene().solved_layer(1);
@@ -321,7 +325,9 @@ class StudioTest : public QObject {
     QVERIFY2(a->maximum.position.x < 0.f && b->maximum.position.x > 0.f,
              "maxima not on their parts");
 
-    // Hide, solo and reorder, each undoable.
+    // Hide, solo and reorder, each undoable (with the Move tool: no region tint).
+    f.window().set_tool(ui::Tool::Move);
+    QCOMPARE(f.viewport().region_faces_shown(), std::size_t(0));
     f.mark_layer(0);
     f.mark_layer(1);
     const Blob both = green_blob(f.grab());
@@ -418,6 +424,69 @@ class StudioTest : public QObject {
     f.document().edit_layer(0, "Threshold", [](HighlightLayer& l) { l.threshold = 0.85f; });
     f.window().compare_view()->measure();
     QVERIFY(f.window().compare_view()->last()->halfway_pixels > halfway);
+  }
+
+  // Not a check: writes the screenshots in docs/images when GLINT_DOC_SCREENSHOTS names a folder
+  // (scripts/make-screenshots.sh), by doing what an artist would do.
+  void documentationScreenshots() {
+    const QString out = qEnvironmentVariable("GLINT_DOC_SCREENSHOTS");
+    if (out.isEmpty()) QSKIP("set GLINT_DOC_SCREENSHOTS to a folder to write the screenshots");
+    ui::use_studio_theme(*qApp);
+    StudioFixture f;
+    f.window().resize(1440, 900);
+    QVERIFY(open_bear(f, "docs.glint.json"));
+    // Layer 1: the star on the tummy, turned a little and nudged up.
+    f.document().edit_layer(0, "Tummy", [](HighlightLayer& l) {
+      l.name = "Tummy star";
+      l.offsets.rotation = 0.35f;
+      l.offsets.scale_u = l.offsets.scale_v = 1.3f;
+    });
+    // Layer 2: on the head only, with a texture painted by hand.
+    f.window().layers_panel()->add_layer();
+    f.grab();
+    f.window().set_tool(ui::Tool::PaintRegion);
+    const QPointF head = qt(f.viewport().to_screen({0.03f, 0.5f, 0.3f}));
+    for (int row = -2; row <= 2; ++row)
+      drag(&f.viewport(), head + QPointF(-45, row * 12), head + QPointF(45, row * 12));
+    f.grab();
+    QVERIFY(f.viewport().grab().save(out + "/studio-region.png"));
+    f.window().set_tool(ui::Tool::Move);
+    f.document().edit_layer(1, "Head", [](HighlightLayer& l) {
+      l.name = "Head sparkle";
+      l.color = {1.f, 0.93f, 0.62f};
+      l.offsets.scale_u = l.offsets.scale_v = 1.6f;
+    });
+    ui::TexturePainter* painter = f.window().painter();
+    f.window().show_painter();
+    QApplication::processEvents();
+    painter->new_texture(256);
+    painter->brush().radius = 26.f;
+    painter->brush().hardness = 0.75f;
+    painter->brush().mirror_x = true;
+    painter->brush().mirror_y = true;
+    ui::TextureCanvas* canvas = painter->canvas();
+    const QRectF r = canvas->image_rect();
+    const auto at = [&](double u, double v) {
+      return r.topLeft() + QPointF(u * r.width(), v * r.height());
+    };
+    drag(canvas, at(0.5, 0.12), at(0.5, 0.45), Qt::LeftButton, Qt::NoModifier, 30);
+    drag(canvas, at(0.12, 0.5), at(0.45, 0.5), Qt::LeftButton, Qt::NoModifier, 30);
+    painter->brush().radius = 14.f;
+    drag(canvas, at(0.3, 0.3), at(0.42, 0.42), Qt::LeftButton, Qt::NoModifier, 20);
+    f.window().set_tool(ui::Tool::Move);
+    f.grab();
+    QApplication::processEvents();
+    QVERIFY(f.window().grab().save(out + "/studio-painter.png"));
+    f.window().findChild<QDockWidget*>("PropertiesDock")->raise();
+    QApplication::processEvents();
+    f.grab();
+    QVERIFY(f.window().grab().save(out + "/studio-main.png"));
+    f.document().set_current_layer(0);
+    f.window().set_compare(true);
+    QApplication::processEvents();
+    f.window().compare_view()->measure();
+    QApplication::processEvents();
+    QVERIFY(f.window().grab().save(out + "/studio-compare.png"));
   }
 };
 

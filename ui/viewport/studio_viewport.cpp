@@ -46,16 +46,24 @@ StudioViewport::StudioViewport(StudioDocument& document, BrushSettings& brush, Q
   scene_->renderer().set_background({0.30f, 0.31f, 0.34f});
   renderer()->GradientBackgroundOn();
   renderer()->SetBackground2(0.50, 0.51, 0.55);
+  region_ = std::make_unique<RegionOverlay>(renderer());
   overlay_ = new ViewportOverlay(this);
   overlay_->resize(size());
   connect(this, &VtkViewport::about_to_render, this, [this] { scene_->prepare_frame(); });
   connect(this, &VtkViewport::frame_rendered, this, [this] { after_frame(); });
   connect(scene_.get(), &SceneController::needs_render, this, [this] { update(); });
-  connect(&document_, &StudioDocument::current_layer_changed, this, [this] { update(); });
+  connect(&document_, &StudioDocument::current_layer_changed, this, [this] {
+    update_region();
+    update();
+  });
+  connect(&document_, &StudioDocument::changed, this, &StudioViewport::update_region);
+  connect(&document_, &StudioDocument::model_replaced, this, [this] { region_->forget(); });
   setMinimumSize(160, 120);
 }
 
-StudioViewport::~StudioViewport() = default;
+StudioViewport::~StudioViewport() {
+  region_.reset();
+}
 
 vtkRenderer* StudioViewport::renderer() {
   return scene_->renderer().renderer();
@@ -70,7 +78,16 @@ void StudioViewport::set_tool(Tool tool) {
   setCursor(brush ? Qt::BlankCursor
                   : (tool == Tool::PickRegion ? Qt::PointingHandCursor : Qt::ArrowCursor));
   if (!brush) overlay_state_.brush.reset();
+  update_region();
   update_overlay();
+  update();
+}
+
+void StudioViewport::update_region() {
+  const bool region_tool = tool_ == Tool::PaintRegion || tool_ == Tool::PickRegion;
+  const HighlightLayer* l = document_.layer(document_.current_layer());
+  region_->show(region_tool && l && document_.has_model() ? &document_.surface() : nullptr,
+                l ? &l->region : nullptr);
 }
 
 void StudioViewport::set_gizmos_visible(bool visible) {

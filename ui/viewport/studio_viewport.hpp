@@ -21,6 +21,7 @@
 #include "document/scene_controller.hpp"
 #include "painter/brush.hpp"
 #include "viewport/projector_gizmo.hpp"
+#include "viewport/region_overlay.hpp"
 #include "viewport/viewport_overlay.hpp"
 #include "viewport/vtk_viewport.hpp"
 
@@ -66,6 +67,8 @@ class StudioViewport : public VtkViewport {
   // The on-screen handles of the current layer, as last drawn.
   const std::optional<ProjectorGizmo>& projector_gizmo() const { return overlay_state_.projector; }
   const LightGizmo& light_gizmo() const { return overlay_state_.light; }
+  // Faces tinted as the current layer's region (shown while a region tool is active).
+  std::size_t region_faces_shown() const { return region_->face_count(); }
 
  Q_SIGNALS:
   void camera_changed();
@@ -96,6 +99,7 @@ class StudioViewport : public VtkViewport {
   };
   void after_frame();
   void update_overlay();
+  void update_region();
   CameraAxes camera_axes() const;
   float world_per_pixel(const glm::vec3& at) const;
   bool current_projected_layer(const SolvedLayer** solved) const;
@@ -110,6 +114,7 @@ class StudioViewport : public VtkViewport {
   BrushSettings& brush_;
   std::unique_ptr<SceneController> scene_;
   ViewportOverlay* overlay_ = nullptr;
+  std::unique_ptr<RegionOverlay> region_;
   OverlayState overlay_state_;
   Tool tool_ = Tool::Move;
   bool gizmos_visible_ = true;

@@ -1,0 +1,165 @@
+// Studio's frame time while the artist drags a highlight over the demo character, against a
+// stock VTK render of the same mesh at the same size in the same run. Each Studio iteration is
+// one mouse move of the drag (an undoable offset edit) and a render of the 1280×720 viewport
+// inside paintGL, read back so that the frame is certainly complete; the stock frames are read
+// back the same way.
+// Needs an X display (xvfb-run -a).
+
+#include <cmath>
+
+#include <QApplication>
+#include <QMouseEvent>
+#include <QSurfaceFormat>
+#include <QWindow>
+#include <benchmark/benchmark.h>
+#include <vtkActor.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include "glint/render/camera_setup.hpp"
+#include "glint/render/offscreen_window.hpp"
+
+#include "bench_vtk.hpp"
+#include "document/mesh_loader.hpp"
+#include "document/studio_document.hpp"
+#include "viewport/studio_viewport.hpp"
+
+namespace glint::bench {
+namespace {
+
+constexpr int kWidth = 1280, kHeight = 720;
+
+std::filesystem::path demo_model() {
+  return std::filesystem::path(GLINT_MODELS_DIR) / "cgal/bear.off";
+}
+
+// Renders the widget now (paintGL) and reads the frame back.
+void render_and_read(QOpenGLWidget& widget) {
+  benchmark::DoNotOptimize(widget.grabFramebuffer());
+}
+
+void wait_until_exposed(QWidget& widget) {
+  for (int i = 0; i < 200 && !(widget.windowHandle() && widget.windowHandle()->isExposed()); ++i)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+}
+
+void send(QWidget& w, QEvent::Type type, QPointF p, Qt::MouseButtons buttons) {
+  QMouseEvent e(type, p, w.mapToGlobal(p),
+                type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, Qt::NoModifier);
+  QApplication::sendEvent(&w, &e);
+}
+
+struct StudioScene {
+  ui::StudioDocument document;
+  ui::BrushSettings brush;
+  std::unique_ptr<ui::StudioViewport> viewport;
+
+  StudioScene() {
+    auto model = ui::MeshLoader::load(
+        demo_model(), std::filesystem::temp_directory_path() / "bench.glint.json", {});
+    HighlightDocument d;
+    HighlightLayer layer;
+    d.layers.push_back(layer);
+    layer.texture = "builtin:sparkle";
+    d.layers.push_back(layer);  // two layers, as in the renderer's benchmark
+    document.adopt(std::move(model), d);
+    viewport = std::make_unique<ui::StudioViewport>(document, brush);
+    viewport->resize(kWidth, kHeight);
+    viewport->show();
+    wait_until_exposed(*viewport);
+    viewport->standard_view(StandardView::Front);
+    render_and_read(*viewport);
+    QApplication::processEvents();
+  }
+};
+
+void BM_StudioDragFrame(benchmark::State& state) {
+  StudioScene scene;
+  ui::StudioViewport& v = *scene.viewport;
+  const auto& gizmo = v.projector_gizmo();
+  if (!gizmo) {
+    state.SkipWithError("no highlight on screen");
+    return;
+  }
+  const QPointF centre(gizmo->center.x, gizmo->center.y);
+  send(v, QEvent::MouseMove, centre, Qt::NoButton);
+  send(v, QEvent::MouseButtonPress, centre, Qt::LeftButton);
+  int step = 0;
+  for (auto _ : state) {
+    // Back and forth over ±30 pixels: the highlight stays on the tummy.
+    const double t = std::sin(double(step++) * 0.2);
+    send(v, QEvent::MouseMove, centre + QPointF(30.0 * t, 15.0 * t), Qt::LeftButton);
+    render_and_read(v);
+  }
+  send(v, QEvent::MouseButtonRelease, centre, Qt::NoButton);
+  state.counters["searches"] = double(v.scene().stats().searched);
+  state.counters["undo_steps"] = double(scene.document.undo_stack()->count());
+}
+
+// The same frame without the drag: what the edit itself costs is the difference.
+void BM_StudioStillFrame(benchmark::State& state) {
+  StudioScene scene;
+  for (auto _ : state)
+    render_and_read(*scene.viewport);
+}
+
+// The same mesh drawn by VTK's default Phong pipeline in the same Qt bridge and at the same size.
+void BM_StockVtkInViewport(benchmark::State& state) {
+  StudioScene scene;  // for the mesh
+  ui::VtkViewport viewport;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(
+      plain_polydata(scene.document.surface().mesh(), scene.document.surface().vertex_normals()));
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+  apply_camera(renderer, CameraSetup::orthographic({0.f, 0.f, 1.f}), scene.document.model().bounds);
+  viewport.render_window()->AddRenderer(renderer);
+  viewport.resize(kWidth, kHeight);
+  viewport.show();
+  wait_until_exposed(viewport);
+  render_and_read(viewport);
+  for (auto _ : state)
+    render_and_read(viewport);
+}
+
+// VTK alone: an X render window, no Qt.
+void BM_StockVtkWindow(benchmark::State& state) {
+  StudioScene scene;
+  OffscreenWindow window(kWidth, kHeight, "bench_studio");
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(
+      plain_polydata(scene.document.surface().mesh(), scene.document.surface().vertex_normals()));
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+  apply_camera(renderer, CameraSetup::orthographic({0.f, 0.f, 1.f}), scene.document.model().bounds);
+  window.add_renderer(renderer);
+  window.render();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(window.render());
+}
+
+BENCHMARK(BM_StudioDragFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StudioStillFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StockVtkInViewport)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StockVtkWindow)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+}  // namespace glint::bench
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(glint::ui::VtkViewport::surface_format());
+  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  QApplication app(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
