@@ -91,13 +91,15 @@ vec3 glint_blend(vec3 base, vec3 color, float alpha, int mode) {
   return mix(base, color, alpha);                                   // normal
 }
 
-// A projected-texture layer over `color`: the texture where the projector covers the surface,
-// facing it and within the depth range. Outside the [0,1]² footprint the texture's transparent
-// border answers (clamp-to-border), so the code has no branches: llvmpipe pays for both sides
-// of a branch anyway.
+// A projected-texture layer over `color`: the texture where the projector covers the surface
+// (projector_covers(): inside the [0,1]² footprint, facing it, within the depth range). The
+// footprint test is arithmetic, not a clamp-to-border sampler, which costs llvmpipe twice as
+// much per lookup; and there are no branches, since llvmpipe pays for both sides anyway.
 void glint_projected_layer(int i, sampler2D highlight, vec4 q, inout vec3 color, inout float covered) {
   vec4 texel = textureLod(highlight, q.xy, 0.0);  // no mipmaps: level 0, no derivatives
-  float alpha = texel.a * float(q.w > 0.0) * float(abs(q.z) <= 1.0);
+  vec2 from_centre = abs(q.xy - 0.5);
+  float inside = float(max(from_centre.x, from_centre.y) <= 0.5 && q.w > 0.0 && abs(q.z) <= 1.0);
+  float alpha = texel.a * inside;
   covered = max(covered, alpha);
   color = glint_blend(color, glintLayerColor[i].rgb * texel.rgb, alpha * glintLayerColor[i].a, glintLayerBlend[i]);
 }

@@ -307,7 +307,7 @@ ToonRenderer::ToonRenderer() : state_(std::make_unique<State>()) {
   keep_freed_memory_for_reuse();
   State& s = *state_;
   for (auto& t : s.layer_textures)
-    t = make_texture(true, true);  // outside the footprint: transparent
+    t = make_texture(true);  // the shader masks the footprint (projector_covers())
   s.surface_actor->SetMapper(s.surface_mapper);
   s.surface_mapper->ScalarVisibilityOff();
   s.surface_mapper->SetResolveCoincidentTopologyToPolygonOffset();
