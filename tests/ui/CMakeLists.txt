@@ -20,6 +20,10 @@ set(glint_ui_test_functions
   paintingOnTheModelLandsInTheTextureThroughTheProjector
   layersOnDifferentPartsWithRegions
   saveQuitReopenFindsEverything
+  lightGizmoDragMovesTheLight
+  viewportSurvivesReparentingAndResizing
+  droppingAFileOpensIt
+  cancellingALoadKeepsTheDocument
   compareViewMeasuresCoverage)
 foreach(fn IN LISTS glint_ui_test_functions)
   add_test(NAME Studio.${fn} COMMAND glint_ui_tests ${fn})

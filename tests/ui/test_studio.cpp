@@ -9,12 +9,17 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QListWidget>
+#include <QMimeData>
+#include <QStackedWidget>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUrl>
+#include <QVBoxLayout>
 #include <glm/geometric.hpp>
 
+#include "glint/geometry/mesh_io.hpp"
 #include "glint/geometry/sidecar.hpp"
 #include "glint/render/highlight_textures.hpp"
 
@@ -24,6 +29,7 @@
 #include "panels/layers_panel.hpp"
 #include "panels/properties_panel.hpp"
 #include "panels/widgets.hpp"
+#include "shapes.hpp"
 #include "studio_fixture.hpp"
 #include "theme.hpp"
 
@@ -404,6 +410,98 @@ class StudioTest : public QObject {
     QCOMPARE(differing_pixels(*g.document().textures().find(saved.layers[1].texture), painted),
              std::size_t(0));
     QVERIFY(!g.document().modified());
+  }
+
+  void lightGizmoDragMovesTheLight() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.mark_layer(0);
+    const Blob before = green_blob(f.grab(), f.viewport().pixel_ratio());
+    const glm::vec3 light_before = f.document().highlights().light.vector;
+    const ui::LightGizmo& g = f.viewport().light_gizmo();
+    const QPointF c = qt(g.center);
+    // To the left edge of the disc: light from the viewer's left, grazing.
+    drag(&f.viewport(), c, c + QPointF(-0.8 * g.radius, 0.0));
+    const glm::vec3 l = f.document().highlights().light.vector;
+    QVERIFY(glm::length(l - light_before) > 0.3f);
+    // Screen x maps to the camera's right axis (the front view looks along −z: right is +x).
+    QVERIFY2(std::abs(l.x + 0.8f) < 0.01f, qPrintable(QString::number(l.x)));
+    QVERIFY(std::abs(l.y) < 0.01f);
+    QCOMPARE(f.document().undo_stack()->count(), 1);
+    // The highlight follows the light: towards the left.
+    const Blob after = green_blob(f.grab(), f.viewport().pixel_ratio());
+    QVERIFY(after.pixels > 0);
+    QVERIFY(after.centroid.x() < before.centroid.x() - 10);
+    f.document().undo_stack()->undo();
+    QVERIFY(glm::length(f.document().highlights().light.vector - light_before) < 1e-6f);
+  }
+
+  void viewportSurvivesReparentingAndResizing() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.mark_layer(0);
+    const Blob before = green_blob(f.grab(), f.viewport().pixel_ratio());
+    // Floating the view in a window of its own destroys its OpenGL context; VTK must let go of
+    // its resources and build them again in the new one.
+    QWidget* home = f.viewport().parentWidget();
+    auto* stack = qobject_cast<QStackedWidget*>(home);
+    QVERIFY(stack);
+    QWidget floating;
+    floating.resize(800, 600);
+    auto* layout = new QVBoxLayout(&floating);
+    layout->addWidget(&f.viewport());
+    floating.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&floating));
+    const Blob floated = green_blob(f.grab(), f.viewport().pixel_ratio());
+    QVERIFY2(floated.pixels > 50, "nothing drawn after re-parenting");
+    stack->insertWidget(0, &f.viewport());
+    stack->setCurrentIndex(0);
+    QApplication::processEvents();
+    const Blob back = green_blob(f.grab(), f.viewport().pixel_ratio());
+    QVERIFY(back.pixels > 50);
+    f.window().resize(1000, 700);
+    QApplication::processEvents();
+    const QImage small = f.grab();
+    QCOMPARE(small.size(), f.viewport().size() * f.viewport().pixel_ratio());
+    QVERIFY(green_blob(small).pixels > 20);
+    QVERIFY(before.pixels > 50);
+  }
+
+  void droppingAFileOpensIt() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    const std::filesystem::path spheres = write_two_spheres(dir());
+    auto* mime = new QMimeData;
+    mime->setUrls({QUrl::fromLocalFile(QString::fromStdString(spheres.string()))});
+    QDragEnterEvent enter(QPoint(500, 400), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&f.window(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(500, 400), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&f.window(), &drop);
+    f.window().loader().wait(60000);
+    QApplication::processEvents();
+    QCOMPARE(f.document().model().path, spheres);
+    delete mime;
+  }
+
+  void cancellingALoadKeepsTheDocument() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    const HighlightDocument kept = f.document().highlights();
+    // A mesh large enough that its curvature takes a while.
+    TriangleMesh big = make_icosphere(7, 1.0);
+    const std::filesystem::path file = dir() / "big_sphere.off";
+    save_mesh_off(big, file);
+    bool cancelled = false;
+    QObject::connect(&f.window().loader(), &ui::MeshLoader::cancelled, [&] { cancelled = true; });
+    f.window().open(file);
+    QVERIFY(f.window().loader().busy());
+    f.window().loader().cancel();
+    QVERIFY(cancelled);
+    QTest::qWait(200);
+    QCOMPARE(f.document().model().path, kBear);
+    QVERIFY(f.document().highlights() == kept);
+    QVERIFY(!f.error_title.has_value());
   }
 
   void compareViewMeasuresCoverage() {
