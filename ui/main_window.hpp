@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 
 #include "document/mesh_loader.hpp"
@@ -110,8 +111,7 @@ class MainWindow : public QMainWindow {
   QToolButton* cancel_;
   std::function<void(const QString&, const QString&)> error_sink_;
   QString last_error_;
-  bool frame_on_next_show_ = false;
-  bool first_frame_reported_ = false;
+  QElapsedTimer frame_clock_;
 };
 
 }  // namespace glint::ui

@@ -40,9 +40,13 @@ int main(int argc, char** argv) {
   // Debian's VTK renders through GLX: on Wayland sessions use XWayland.
   if (qEnvironmentVariableIsSet("WAYLAND_DISPLAY") && !qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
     qputenv("QT_QPA_PLATFORM", "xcb");
-  const bool help = argc > 1
-                    && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h"
-                        || std::string(argv[1]) == "--version" || std::string(argv[1]) == "-v");
+  bool help = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    help = help || a == "--help" || a == "-h" || a == "--help-all" || a == "--version" || a == "-v";
+  }
+  // Help needs no window system.
+  if (help) qputenv("QT_QPA_PLATFORM", "offscreen");
   if (!help && qgetenv("QT_QPA_PLATFORM") != "offscreen") {
     try {
       glint::require_display("glint-studio");
@@ -127,6 +131,10 @@ int main(int argc, char** argv) {
   if (unattended) {
     const QString out = parser.value(screenshot);
     QObject::connect(&window, &glint::ui::MainWindow::document_ready, &app, [&] {
+      if (!window.document().has_model()) {  // the file did not open: no picture of nothing
+        app.exit(exit_code != 0 ? exit_code : 1);
+        return;
+      }
       // Let the panels lay out, the viewports render and the compare masks settle.
       QTimer::singleShot(900, &app, [&] {
         if (parser.isSet(compare)) window.compare_view()->measure();

@@ -5,6 +5,8 @@ set(CMAKE_AUTOMOC ON)
 add_executable(glint_ui_tests test_studio.cpp studio_fixture.cpp)
 target_include_directories(glint_ui_tests PRIVATE .)
 target_link_libraries(glint_ui_tests PRIVATE glint::ui glint_test_support Qt6::Test)
+target_compile_definitions(glint_ui_tests PRIVATE GLINT_STUDIO="$<TARGET_FILE:glint-studio>")
+add_dependencies(glint_ui_tests glint-studio)
 glint_target_defaults(glint_ui_tests)
 vtk_module_autoinit(TARGETS glint_ui_tests MODULES ${VTK_LIBRARIES})
 
@@ -24,6 +26,7 @@ set(glint_ui_test_functions
   viewportSurvivesReparentingAndResizing
   droppingAFileOpensIt
   cancellingALoadKeepsTheDocument
+  commandLineHelpErrorsAndScreenshot
   compareViewMeasuresCoverage)
 foreach(fn IN LISTS glint_ui_test_functions)
   add_test(NAME Studio.${fn} COMMAND glint_ui_tests ${fn})

@@ -10,6 +10,7 @@
 #include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QMimeData>
+#include <QProcess>
 #include <QStackedWidget>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
@@ -502,6 +503,44 @@ class StudioTest : public QObject {
     QCOMPARE(f.document().model().path, kBear);
     QVERIFY(f.document().highlights() == kept);
     QVERIFY(!f.error_title.has_value());
+  }
+
+  void commandLineHelpErrorsAndScreenshot() {
+    const auto run = [](const QStringList& args, bool display, QString* out = nullptr,
+                        QString* err = nullptr) {
+      QProcess p;
+      QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+      if (!display) {
+        env.remove("DISPLAY");
+        env.remove("WAYLAND_DISPLAY");
+        env.remove("QT_QPA_PLATFORM");
+      }
+      p.setProcessEnvironment(env);
+      p.start(GLINT_STUDIO, args);
+      p.waitForFinished(120000);
+      if (out) *out = QString::fromUtf8(p.readAllStandardOutput());
+      if (err) *err = QString::fromUtf8(p.readAllStandardError());
+      return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    };
+    QString out, err;
+    QCOMPARE(run({"--help"}, false, &out), 0);
+    QVERIFY2(out.contains("--screenshot") && out.contains("--sidecar"), qPrintable(out));
+    QCOMPARE(run({}, false, nullptr, &err), 2);
+    QVERIFY2(err.contains("xvfb-run"), qPrintable(err));
+    const QString bad = QString::fromStdString((kBadData / "nan.off").string());
+    QVERIFY(run({bad, "--screenshot", QString::fromStdString((dir() / "never.png").string())}, true,
+                nullptr, &err)
+            != 0);
+    QVERIFY2(err.contains("nan.off"), qPrintable(err));
+    QVERIFY(!std::filesystem::exists(dir() / "never.png"));
+    const std::filesystem::path shot = dir() / "shot.png";
+    QCOMPARE(run({QString::fromStdString(kBear.string()), "--sidecar",
+                  QString::fromStdString((dir() / "cli.glint.json").string()), "--size", "800x600",
+                  "--screenshot", QString::fromStdString(shot.string())},
+                 true),
+             0);
+    const QImage image(QString::fromStdString(shot.string()));
+    QVERIFY(image.width() >= 800 && image.height() >= 600);
   }
 
   void compareViewMeasuresCoverage() {
