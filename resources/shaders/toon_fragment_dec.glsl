@@ -85,6 +85,7 @@ float glint_coverage(float x, float threshold, float softness) {
   return t * t * (3.0 - 2.0 * t);
 }
 
+// `mode` is a compile-time constant per layer slot (GLINT_BLEND_k), so only one line survives.
 vec3 glint_blend(vec3 base, vec3 color, float alpha, int mode) {
   if (mode == 1) return base + color * alpha;                      // add
   if (mode == 2) return vec3(1.0) - (vec3(1.0) - base) * (vec3(1.0) - color * alpha);  // screen
@@ -95,19 +96,19 @@ vec3 glint_blend(vec3 base, vec3 color, float alpha, int mode) {
 // (projector_covers(): inside the [0,1]² footprint, facing it, within the depth range). The
 // footprint test is arithmetic, not a clamp-to-border sampler, which costs llvmpipe twice as
 // much per lookup; and there are no branches, since llvmpipe pays for both sides anyway.
-void glint_projected_layer(int i, sampler2D highlight, vec4 q, inout vec3 color, inout float covered) {
+void glint_projected_layer(int i, int blend, sampler2D highlight, vec4 q, inout vec3 color, inout float covered) {
   vec4 texel = textureLod(highlight, q.xy, 0.0);  // no mipmaps: level 0, no derivatives
   vec2 from_centre = abs(q.xy - 0.5);
   float inside = float(max(from_centre.x, from_centre.y) <= 0.5 && q.w > 0.0 && abs(q.z) <= 1.0);
   float alpha = texel.a * inside;
   covered = max(covered, alpha);
-  color = glint_blend(color, glintLayerColor[i].rgb * texel.rgb, alpha * glintLayerColor[i].a, glintLayerBlend[i]);
+  color = glint_blend(color, glintLayerColor[i].rgb * texel.rgb, alpha * glintLayerColor[i].a, blend);
 }
 
 // A halfway-vector layer over `color` (Anjyo & Hiramitsu).
-void glint_halfway_layer(int i, vec3 n, vec3 h, vec3 du, vec3 dv, inout vec3 color, inout float covered) {
+void glint_halfway_layer(int i, int blend, vec3 n, vec3 h, vec3 du, vec3 dv, inout vec3 color, inout float covered) {
   vec3 edited = glint_anjyo(h, n, du, dv, glintAnjyoA[i], glintAnjyoB[i], glintAnjyoC[i].x);
   float alpha = glint_coverage(dot(n, edited), glintAnjyoC[i].y, glintAnjyoC[i].z);
   covered = max(covered, alpha);
-  color = glint_blend(color, glintLayerColor[i].rgb, alpha * glintLayerColor[i].a, glintLayerBlend[i]);
+  color = glint_blend(color, glintLayerColor[i].rgb, alpha * glintLayerColor[i].a, blend);
 }

@@ -104,6 +104,51 @@ TEST(ProjectedHighlight, OpaqueTextureCoversOnlyItsFootprint) {
   EXPECT_GE(intersection_over_union(gpu, cpu), 0.95);
 }
 
+// Each blend mode at the highlight's centre (texture alpha 1) against its formula, with the toon
+// colour under it taken from the same pixel rendered without the layer.
+TEST(ProjectedHighlight, BlendModesFollowTheirFormulas) {
+  const Surface s(make_icosphere(5, 1.0));
+  const CurvatureField& c = s.curvature({});
+  RenderedScene r(s, c, kSize, kSize, CameraSetup::orthographic({0, 0, 1}));
+  const Illumination il{Light::directional({0.3f, 0.4f, 1.f}), r.scene.viewer()};
+  r.scene.set_light(il.light);
+  r.scene.set_silhouettes(SilhouetteStyle{false});
+  MaximaFinder finder;
+  const auto& maxima = finder.find(s, il);
+  ASSERT_EQ(maxima.size(), 1u);
+  ProjectorOptions options;
+  options.radius = 0.15;
+  const Image disc = make_builtin_texture("disc");
+  RenderLayer layer;
+  layer.projector = make_projector(maxima[0], c, s, options);
+  layer.texture = &disc;
+  layer.color = {0.2f, 0.5f, 0.9f};
+  layer.intensity = 0.6f;
+  const glm::dvec3 at = r.raster().to_window(maxima[0].position);
+  const int px = int(at.x), py = kSize - 1 - int(at.y);
+  r.scene.set_layers({});
+  const Image base_image = r.render();
+  const std::uint8_t* base_pixel = base_image.pixel(px, py);
+  const glm::vec3 base(base_pixel[0] / 255.f, base_pixel[1] / 255.f, base_pixel[2] / 255.f);
+  const glm::vec3 col = layer.color;
+  const float a = layer.intensity;
+  const struct {
+    BlendMode mode;
+    glm::vec3 expected;
+  } cases[] = {
+      {BlendMode::Normal, base + (col - base) * a},
+      {BlendMode::Add, glm::min(base + col * a, glm::vec3(1.f))},
+      {BlendMode::Screen, glm::vec3(1.f) - (glm::vec3(1.f) - base) * (glm::vec3(1.f) - col * a)}};
+  for (const auto& k : cases) {
+    SCOPED_TRACE(to_string(k.mode));
+    layer.blend = k.mode;
+    r.scene.set_layers({&layer, 1});
+    const Image image = r.render();
+    for (int ch = 0; ch < 3; ++ch)  // 8-bit output of both renders: two steps of rounding
+      EXPECT_NEAR(image.pixel(px, py)[ch] / 255.0, k.expected[ch], 2.5 / 255.0) << "channel " << ch;
+  }
+}
+
 struct OperatorCase {
   const char* name;
   AnjyoParams params;

@@ -117,8 +117,10 @@ struct ToonRenderer::State {
   glm::vec3 reference{1.f, 0.f, 0.f};
 
   std::array<int, kMaxRenderLayers> installed_methods{};
+  std::array<int, kMaxRenderLayers> installed_blends{};
   bool shaders_installed = false;
   std::array<int, kMaxRenderLayers> layer_methods() const;
+  std::array<int, kMaxRenderLayers> layer_blends() const;
   void install_shaders();
   void map_tangent_attributes();
   void upload_layer_textures();
@@ -136,14 +138,26 @@ std::array<int, kMaxRenderLayers> ToonRenderer::State::layer_methods() const {
   return methods;
 }
 
+// The blend mode of each slot, compiled in like the method: llvmpipe would otherwise evaluate
+// all three blends for every layer at every fragment.
+std::array<int, kMaxRenderLayers> ToonRenderer::State::layer_blends() const {
+  std::array<int, kMaxRenderLayers> blends{};
+  for (std::size_t i = 0; i < layers.size() && i < blends.size(); ++i)
+    blends[i] = int(layers[i].blend);
+  return blends;
+}
+
 void ToonRenderer::State::install_shaders() {
   const std::array<int, kMaxRenderLayers> methods = layer_methods();
-  if (shaders_installed && methods == installed_methods) return;
+  const std::array<int, kMaxRenderLayers> blends = layer_blends();
+  if (shaders_installed && methods == installed_methods && blends == installed_blends) return;
   std::string defines;
   bool halfway = false;
   for (int k = 0; k < kMaxRenderLayers; ++k) {
     defines += "#define GLINT_METHOD_" + std::to_string(k) + " "
                + std::to_string(methods[std::size_t(k)]) + "\n";
+    defines += "#define GLINT_BLEND_" + std::to_string(k) + " "
+               + std::to_string(blends[std::size_t(k)]) + "\n";
     halfway |= methods[std::size_t(k)] == 2;
   }
   defines += std::string("#define GLINT_HALFWAY ") + (halfway ? "1" : "0") + "\n";
@@ -162,6 +176,7 @@ void ToonRenderer::State::install_shaders() {
                                    false);
   sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, shaders::toon_fragment_impl, false);
   installed_methods = methods;
+  installed_blends = blends;
   shaders_installed = true;
   map_tangent_attributes();
 }
@@ -247,14 +262,12 @@ void ToonRenderer::State::update_uniforms() {
   }
   u->SetUniform3f("glintTangentReference", &ref.x);
 
-  int blend[kMaxRenderLayers] = {};
   float color[kMaxRenderLayers][4] = {}, centre[kMaxRenderLayers][4] = {},
         right[kMaxRenderLayers][4] = {}, upv[kMaxRenderLayers][4] = {},
         look[kMaxRenderLayers][4] = {}, a[kMaxRenderLayers][4] = {}, b[kMaxRenderLayers][4] = {},
         c[kMaxRenderLayers][4] = {};
   for (std::size_t i = 0; i < layers.size() && i < std::size_t(kMaxRenderLayers); ++i) {
     const RenderLayer& l = layers[i];
-    blend[i] = l.blend == BlendMode::Add ? 1 : (l.blend == BlendMode::Screen ? 2 : 0);
     const float col[4] = {l.color.x, l.color.y, l.color.z, l.intensity};
     std::copy(col, col + 4, color[i]);
     const ProjectorFrame& p = l.projector;
@@ -274,7 +287,6 @@ void ToonRenderer::State::update_uniforms() {
     std::copy(bb, bb + 4, b[i]);
     std::copy(cc, cc + 4, c[i]);
   }
-  u->SetUniform1iv("glintLayerBlend", kMaxRenderLayers, blend);
   u->SetUniform4fv("glintLayerColor", kMaxRenderLayers, color);
   vu->SetUniform4fv("glintProjCenter", kMaxRenderLayers, centre);
   vu->SetUniform4fv("glintProjRight", kMaxRenderLayers, right);
