@@ -29,6 +29,7 @@
 #include "painter/texture_painter.hpp"
 #include "panels/layers_panel.hpp"
 #include "panels/properties_panel.hpp"
+#include "panels/texture_library_panel.hpp"
 #include "panels/widgets.hpp"
 #include "shapes.hpp"
 #include "studio_fixture.hpp"
@@ -261,6 +262,10 @@ class StudioTest : public QObject {
     QVERIFY2(differing_pixels(painted, builtin) > 800,
              qPrintable(QString::number(differing_pixels(painted, builtin))));
     QVERIFY(f.document().textures().unsaved(id));
+    // The library lists the new texture after the built-ins, by its file name.
+    QListWidget* library = f.window().texture_library()->list();
+    QCOMPARE(library->count(), int(builtin_texture_names().size()) + 1);
+    QCOMPARE(library->item(library->count() - 1)->data(Qt::UserRole).toString().toStdString(), id);
     QCOMPARE(painter->undo_stack()->count(), 1);
     painter->undo_stack()->undo();
     QCOMPARE(differing_pixels(*f.document().textures().find(id), builtin), std::size_t(0));

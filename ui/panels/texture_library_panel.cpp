@@ -73,9 +73,13 @@ TextureLibraryPanel::TextureLibraryPanel(StudioDocument& document, QWidget* pare
   connect(&document_, &StudioDocument::changed, this,
           &TextureLibraryPanel::refresh_document_textures);
   connect(&document_, &StudioDocument::texture_changed, this,
-          &TextureLibraryPanel::refresh_document_textures);
-  connect(&document_, &StudioDocument::model_replaced, this,
-          &TextureLibraryPanel::refresh_document_textures);
+          &TextureLibraryPanel::refresh_thumbnail);
+  connect(&document_, &StudioDocument::model_replaced, this, [this] {
+    shown_ids_.clear();
+    while (list_->count() > builtin_count_)
+      delete list_->takeItem(builtin_count_);
+    refresh_document_textures();
+  });
 }
 
 void TextureLibraryPanel::refresh_document_textures() {
@@ -83,6 +87,9 @@ void TextureLibraryPanel::refresh_document_textures() {
   std::set<std::string> ids;
   for (const HighlightLayer& l : document_.highlights().layers)
     if (!TextureStore::is_builtin(l.texture)) ids.insert(l.texture);
+  // Most edits (a drag, a slider) change no texture: nothing to redraw then.
+  if (ids == shown_ids_ && list_->count() == builtin_count_ + int(ids.size())) return;
+  shown_ids_ = ids;
   while (list_->count() > builtin_count_)
     delete list_->takeItem(builtin_count_);
   for (const std::string& id : ids) {
@@ -94,6 +101,16 @@ void TextureLibraryPanel::refresh_document_textures() {
     item->setData(Qt::UserRole, QString::fromStdString(id));
     item->setToolTip(image ? QString::fromStdString(id)
                            : QString::fromStdString(document_.textures().error(id)));
+  }
+}
+
+void TextureLibraryPanel::refresh_thumbnail(const QString& id) {
+  refresh_document_textures();
+  for (int i = builtin_count_; i < list_->count(); ++i) {
+    QListWidgetItem* item = list_->item(i);
+    if (item->data(Qt::UserRole).toString() != id) continue;
+    if (const Image* image = document_.textures().find(id.toStdString()))
+      item->setIcon(QPixmap::fromImage(texture_preview(*image, 56)));
   }
 }
 
@@ -120,7 +137,7 @@ bool TextureLibraryPanel::import_file(const QString& file) {
         document_.textures().id_for_file(std::filesystem::path(file.toStdString()));
     document_.textures().put(id, std::move(image), false);
     assign(QString::fromStdString(id));
-    refresh_document_textures();
+    document_.notify_texture_changed(id);  // the renderer and the thumbnail pick up a re-import
     return true;
   } catch (const InputError& error) {
     QMessageBox::warning(

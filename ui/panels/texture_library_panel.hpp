@@ -2,6 +2,9 @@
 // The highlight textures to pick from: the built-in shapes as thumbnails, the document's painted
 // and imported textures, and PNG import. Clicking a thumbnail gives it to the current layer.
 
+#include <set>
+#include <string>
+
 #include <QImage>
 #include <QWidget>
 
@@ -30,11 +33,13 @@ class TextureLibraryPanel : public QWidget {
 
  private:
   void refresh_document_textures();
+  void refresh_thumbnail(const QString& id);
   void assign(const QString& id);
 
   StudioDocument& document_;
   QListWidget* list_;
   int builtin_count_ = 0;
+  std::set<std::string> shown_ids_;
 };
 
 }  // namespace glint::ui
