@@ -9,7 +9,7 @@ packages=(
   # toolchain
   g++ cmake ninja-build make pkg-config clang-format
   # libraries
-  qt6-base-dev libqt6opengl6-dev libvtk9-dev libopenmesh-dev libglm-dev libeigen3-dev
+  qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins libvtk9-dev libopenmesh-dev libglm-dev libeigen3-dev
   nlohmann-json3-dev libassimp-dev libpng-dev libx11-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
