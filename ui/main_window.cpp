@@ -514,17 +514,18 @@ void MainWindow::update_title() {
 void MainWindow::update_stats(double frame_ms) {
   const FrameStats& s =
       (central_->currentIndex() == 0 ? viewport_ : compare_->projected())->scene().stats();
-  // Frames per second as drawn while frames follow each other (a drag, an orbit); when the
-  // view is idle, what the last frame's time allows.
-  qint64 since_last = -1;
-  if (frame_clock_.isValid())
-    since_last = frame_clock_.restart();
+  // Frames per second over the last second while frames keep coming (a drag, an orbit); a
+  // lone frame only has its render time.
+  if (!frame_clock_.isValid()) frame_clock_.start();
+  const qint64 now = frame_clock_.elapsed();
+  recent_frames_.push_back(now);
+  while (!recent_frames_.empty() && recent_frames_.front() < now - 1000)
+    recent_frames_.pop_front();
+  if (recent_frames_.size() >= 5)
+    fps_label_->setText(
+        tr("%1 fps · render %2 ms").arg(recent_frames_.size()).arg(frame_ms, 0, 'f', 1));
   else
-    frame_clock_.start();
-  const bool continuous = since_last > 0 && since_last < 500;
-  const double fps =
-      continuous ? 1000.0 / double(since_last) : (frame_ms > 0 ? 1000.0 / frame_ms : 0);
-  fps_label_->setText(tr("%1 fps · render %2 ms").arg(fps, 0, 'f', 0).arg(frame_ms, 0, 'f', 1));
+    fps_label_->setText(tr("render %1 ms").arg(frame_ms, 0, 'f', 1));
   const double fraction = s.faces ? 100.0 * double(s.solved) / double(s.faces) : 0;
   stage_label_->setText(tr("search %1 ms%2 · solved %3 %")
                             .arg(s.search_ms, 0, 'f', 2)

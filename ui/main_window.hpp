@@ -3,6 +3,7 @@
 // dockable panels around it, menus and shortcuts, recent files, drag-and-drop, loading with
 // progress and cancel, and the status bar's frame figures. Layout and recent files persist.
 
+#include <deque>
 #include <filesystem>
 #include <optional>
 
@@ -112,6 +113,7 @@ class MainWindow : public QMainWindow {
   std::function<void(const QString&, const QString&)> error_sink_;
   QString last_error_;
   QElapsedTimer frame_clock_;
+  std::deque<qint64> recent_frames_;  // milliseconds on frame_clock_
 };
 
 }  // namespace glint::ui
