@@ -107,11 +107,9 @@ void BM_StudioStillFrame(benchmark::State& state) {
     render_and_read(*scene.viewport);
 }
 
-// The same mesh drawn by VTK's default Phong pipeline in the same Qt bridge and at the same size.
-void BM_StockVtkInViewport(benchmark::State& state) {
-  StudioScene scene;  // for the mesh
-  ui::VtkViewport viewport;
-  vtkNew<vtkRenderer> renderer;
+// The demo mesh in VTK's default pipeline (Phong, one headlight), framed from the front.
+vtkSmartPointer<vtkRenderer> stock_renderer(StudioScene& scene) {
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(
       plain_polydata(scene.document.surface().mesh(), scene.document.surface().vertex_normals()));
@@ -119,7 +117,14 @@ void BM_StockVtkInViewport(benchmark::State& state) {
   actor->SetMapper(mapper);
   renderer->AddActor(actor);
   apply_camera(renderer, CameraSetup::orthographic({0.f, 0.f, 1.f}), scene.document.model().bounds);
-  viewport.render_window()->AddRenderer(renderer);
+  return renderer;
+}
+
+// The same mesh drawn by VTK's default Phong pipeline in the same Qt bridge and at the same size.
+void BM_StockVtkInViewport(benchmark::State& state) {
+  StudioScene scene;  // for the mesh
+  ui::VtkViewport viewport;
+  viewport.render_window()->AddRenderer(stock_renderer(scene));
   viewport.resize(kWidth, kHeight);
   viewport.show();
   wait_until_exposed(viewport);
@@ -132,15 +137,7 @@ void BM_StockVtkInViewport(benchmark::State& state) {
 void BM_StockVtkWindow(benchmark::State& state) {
   StudioScene scene;
   OffscreenWindow window(kWidth, kHeight, "bench_studio");
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(
-      plain_polydata(scene.document.surface().mesh(), scene.document.surface().vertex_normals()));
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  renderer->AddActor(actor);
-  apply_camera(renderer, CameraSetup::orthographic({0.f, 0.f, 1.f}), scene.document.model().bounds);
-  window.add_renderer(renderer);
+  window.add_renderer(stock_renderer(scene));
   window.render();
   for (auto _ : state)
     benchmark::DoNotOptimize(window.render());

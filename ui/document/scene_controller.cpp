@@ -29,6 +29,7 @@ void SceneController::model_replaced() {
 void SceneController::set_filter(const ViewFilter& filter) {
   const bool mask_changed = filter.mask != filter_.mask;
   filter_ = filter;
+  refresh_filtered();
   if (mask_changed) renderer_->set_mask_mode(filter.mask);
   if (solver_) solver_->reset();
   Q_EMIT needs_render();
@@ -40,6 +41,7 @@ void SceneController::set_silhouettes(const SilhouetteStyle& style) {
 }
 
 void SceneController::document_changed() {
+  refresh_filtered();
   if (!document_.has_model()) return;
   const HighlightDocument& d = document_.highlights();
   renderer_->set_light(d.light);
@@ -57,20 +59,22 @@ void SceneController::document_changed() {
   Q_EMIT needs_render();
 }
 
-HighlightDocument SceneController::filtered_document() const {
-  HighlightDocument d = document_.highlights();
-  if (filter_.only_layer) {
-    const int index = *filter_.only_layer;
-    std::vector<HighlightLayer> one;
-    if (index >= 0 && index < int(d.layers.size())) {
-      one.push_back(d.layers[std::size_t(index)]);
-      one.back().visible = true;
-      one.back().solo = false;
-      if (filter_.method_override) one.back().method = *filter_.method_override;
-    }
-    d.layers = std::move(one);
+void SceneController::refresh_filtered() {
+  if (!filter_.only_layer) {
+    filtered_ = {};
+    return;
   }
-  return d;
+  filtered_ = document_.highlights();
+  const int index = *filter_.only_layer;
+  if (index < 0 || index >= int(filtered_.layers.size())) {
+    filtered_.layers.clear();
+    return;
+  }
+  HighlightLayer one = std::move(filtered_.layers[std::size_t(index)]);
+  one.visible = true;
+  one.solo = false;
+  if (filter_.method_override) one.method = *filter_.method_override;
+  filtered_.layers.assign(1, std::move(one));
 }
 
 const SolvedLayer* SceneController::solved_layer(int index) const {
@@ -81,7 +85,8 @@ const SolvedLayer* SceneController::solved_layer(int index) const {
 
 void SceneController::prepare_frame() {
   if (!solver_) return;
-  const HighlightDocument d = filter_.only_layer ? filtered_document() : document_.highlights();
+  // Built when the document or the filter changes, never per frame.
+  const HighlightDocument& d = filter_.only_layer ? filtered_ : document_.highlights();
   solved_ = solver_->solve(d, renderer_->viewer());
   const SolveStats& s = solver_->stats();
   stats_.searched = s.searched;

@@ -59,12 +59,13 @@ class SceneController : public QObject {
  private:
   void model_replaced();
   void document_changed();
-  HighlightDocument filtered_document() const;
+  void refresh_filtered();
 
   StudioDocument& document_;
   std::unique_ptr<ToonRenderer> renderer_;
   std::unique_ptr<HighlightSolver> solver_;
   ViewFilter filter_;
+  HighlightDocument filtered_;  // what a filtered view draws: the document with one layer
   std::vector<SolvedLayer> solved_;
   std::vector<RenderLayer> render_layers_;
   FrameStats stats_;

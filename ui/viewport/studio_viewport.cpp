@@ -544,11 +544,7 @@ void StudioViewport::mouseMoveEvent(QMouseEvent* event) {
   }
 }
 
-void StudioViewport::mouseReleaseEvent(QMouseEvent* event) {
-  if (drag_ == Drag::Orbit && tool_ == Tool::PickRegion
-      && (event->position() - press_pos_).manhattanLength() < 4) {
-    // A click that did not move: nothing to orbit.
-  }
+void StudioViewport::mouseReleaseEvent(QMouseEvent*) {
   finish_drag();
 }
 
