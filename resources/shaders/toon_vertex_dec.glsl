@@ -1,5 +1,7 @@
 // Glint toon shading, vertex stage declarations (appended to VTK's normal declarations).
-// Model coordinates are world coordinates: the character's actor has no transform.
+// Model coordinates (vertexMC) are world coordinates less the renderer's render origin, which
+// the actor's translation adds back; every position uniform (projector centres, a point light,
+// a perspective eye) is given in that frame, and VTK's vertex shift/scale is off.
 // The renderer prepends #define GLINT_METHOD_k (0 off, 1 projected texture, 2 halfway vector)
 // for each layer slot k and GLINT_HALFWAY (any halfway-vector layer), so every variant passes
 // and computes only what its layers use: on dense meshes llvmpipe's cost per triangle grows with

@@ -95,6 +95,14 @@ bool covered(const Image& mask, int x, int y) {
   return mask.pixel(x, y)[0] > 127;
 }
 
+std::size_t covered_pixels(const Image& mask) {
+  std::size_t n = 0;
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = 0; x < mask.width; ++x)
+      n += covered(mask, x, y);
+  return n;
+}
+
 double intersection_over_union(const Image& a, const Image& b) {
   std::size_t both = 0, either = 0;
   for (int y = 0; y < a.height; ++y)

@@ -35,5 +35,6 @@ std::string test_output_path(const std::string& file);
 // Binary masks (white = covered): intersection over union, and the centroid of white pixels.
 double intersection_over_union(const Image& a, const Image& b);
 bool covered(const Image& mask, int x, int y);
+std::size_t covered_pixels(const Image& mask);
 
 }  // namespace glint::test

@@ -42,14 +42,6 @@ CliRun run(const std::string& arguments, const std::string& env = "") {
   return r;
 }
 
-std::size_t lit(const Image& mask) {
-  std::size_t n = 0;
-  for (int y = 0; y < mask.height; ++y)
-    for (int x = 0; x < mask.width; ++x)
-      n += covered(mask, x, y);
-  return n;
-}
-
 const std::string kBear = " --light 0.4,0.6,1 --view 0,0,1 ";
 
 TEST(CliRender, EveryMethodWritesTheImageAndItsMask) {
@@ -70,10 +62,10 @@ TEST(CliRender, EveryMethodWritesTheImageAndItsMask) {
     EXPECT_EQ(image.height, 200);
     EXPECT_EQ(m.width, 320);
     if (std::string(method) == "toon") {
-      EXPECT_EQ(lit(m), 0u);
+      EXPECT_EQ(covered_pixels(m), 0u);
       EXPECT_TRUE(j["layers"].empty());
     } else {
-      EXPECT_GT(lit(m), 20u);
+      EXPECT_GT(covered_pixels(m), 20u);
     }
   }
 }

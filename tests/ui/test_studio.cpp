@@ -48,6 +48,28 @@ double distance(QPointF a, QPointF b) {
   return std::hypot(a.x() - b.x(), a.y() - b.y());
 }
 
+// Pixels of the character: the toon colour is warm (red above blue), the background gradient
+// and the outlines are cool or grey.
+std::size_t model_pixels(const QImage& frame) {
+  std::size_t n = 0;
+  for (int y = 0; y < frame.height(); ++y)
+    for (int x = 0; x < frame.width(); ++x) {
+      const QRgb c = frame.pixel(x, y);
+      n += qRed(c) > qBlue(c) + 12;
+    }
+  return n;
+}
+
+// The bear scaled and moved into a file of its own (a model in other units).
+std::filesystem::path write_placed_bear(const std::filesystem::path& file, float scale,
+                                        const glm::vec3& offset) {
+  TriangleMesh mesh = load_mesh(kBear).mesh;
+  for (glm::vec3& p : mesh.positions)
+    p = p * scale + offset;
+  save_mesh_off(mesh, file);
+  return file;
+}
+
 std::size_t differing_pixels(const Image& a, const Image& b) {
   if (a.width != b.width || a.height != b.height) return std::size_t(-1);
   std::size_t n = 0;
@@ -570,6 +592,47 @@ class StudioTest : public QObject {
 
   // Not a check: writes the screenshots in docs/images when GLINT_DOC_SCREENSHOTS names a folder
   // (scripts/make-screenshots.sh), by doing what an artist would do.
+  // Wheel zoom in and out over the model, in three units, then a document opened inside the
+  // running session after a model of other units: the whole model stays in view throughout.
+  void zoomAndReopenKeepTheModelInView() {
+    StudioFixture f;
+    for (const auto& [scale, offset] :
+         {std::pair{1.f, glm::vec3(0.f)}, std::pair{100.f, glm::vec3(0.f)},
+          std::pair{1000.f, glm::vec3(40000.f, -25000.f, 9000.f)}}) {
+      const std::filesystem::path model =
+          write_placed_bear(dir() / ("zoom-" + std::to_string(int(scale)) + ".off"), scale, offset);
+      QVERIFY(f.open(model, dir() / ("zoom-" + std::to_string(int(scale)) + ".glint.json")));
+      const std::size_t framed = model_pixels(f.grab());
+      QVERIFY2(framed > 2000, qPrintable(QString("model pixels %1").arg(framed)));
+      const QPointF centre(f.viewport().width() / 2.0, f.viewport().height() / 2.0);
+      std::size_t previous = framed;
+      for (int notch = 0; notch < 3; ++notch) {
+        wheel(&f.viewport(), centre, 1);
+        const std::size_t now = model_pixels(f.grab());
+        // Zooming in makes the model larger on screen, never cut away.
+        QVERIFY2(now > previous, qPrintable(QString("notch %1 at ×%2: %3 model pixels after %4")
+                                                .arg(notch + 1)
+                                                .arg(double(scale))
+                                                .arg(now)
+                                                .arg(previous)));
+        previous = now;
+      }
+      for (int notch = 0; notch < 3; ++notch)
+        wheel(&f.viewport(), centre, -1);
+      const std::size_t back = model_pixels(f.grab());
+      QVERIFY2(std::abs(double(back) - double(framed)) < 0.02 * double(framed),
+               qPrintable(QString("×%1: %2 model pixels back out, %3 framed")
+                              .arg(double(scale))
+                              .arg(back)
+                              .arg(framed)));
+      QVERIFY(f.window().save());
+    }
+    // Ctrl+O of the unit bear's document while the millimetre bear far away is open.
+    QVERIFY(f.open(dir() / "zoom-1.glint.json"));
+    const std::size_t reopened = model_pixels(f.grab());
+    QVERIFY2(reopened > 2000, qPrintable(QString("model pixels %1").arg(reopened)));
+  }
+
   void documentationScreenshots() {
     const QString out = qEnvironmentVariable("GLINT_DOC_SCREENSHOTS");
     if (out.isEmpty()) QSKIP("set GLINT_DOC_SCREENSHOTS to a folder to write the screenshots");

@@ -25,14 +25,16 @@ vtkSmartPointer<vtkFloatArray> float3_array(const char* name, std::size_t n) {
 }  // namespace
 
 vtkSmartPointer<vtkPolyData> make_polydata(const TriangleMesh& mesh,
-                                           const Array<glm::vec3>& normals) {
+                                           const Array<glm::vec3>& normals,
+                                           const glm::dvec3& origin) {
   const std::size_t nv = mesh.vertex_count(), nf = mesh.face_count();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
   points->SetNumberOfPoints(vtkIdType(nv));
   auto normal_array = float3_array("Normals", nv);
   for (std::size_t i = 0; i < nv; ++i) {
-    points->SetPoint(vtkIdType(i), mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z);
+    const glm::dvec3 p = glm::dvec3(mesh.positions[i]) - origin;
+    points->SetPoint(vtkIdType(i), p.x, p.y, p.z);
     normal_array->SetTypedTuple(vtkIdType(i), &normals[i].x);
   }
   vtkNew<vtkIdTypeArray> offsets, connectivity;

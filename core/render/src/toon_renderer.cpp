@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -17,6 +18,7 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkOpenGLPolyDataMapper.h>
+#include <vtkOpenGLVertexBufferObject.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -25,6 +27,7 @@
 #include <vtkUniforms.h>
 
 #include "glint/geometry/direction_field.hpp"
+#include "glint/geometry/mesh_report.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "polydata.hpp"
@@ -100,10 +103,16 @@ struct ToonRenderer::State {
   vtkNew<vtkCallbackCommand> before_render;
 
   const Surface* surface = nullptr;
+  // Render origin: the mesh's bounding-box centre. The polydata holds positions relative to it
+  // and both actors translate by it, so the shaders' vertexMC is "model position − origin" and
+  // every position uniform is given in that frame (to_render_frame()). VTK's own vertex-buffer
+  // shift/scale is off: left on, it silently rescales vertexMC for models far from the origin
+  // or outside about 0.1–1000 units, and the projector uniforms missed the surface.
+  glm::dvec3 origin{0.0};
   Array<glm::vec3> directions;
   std::unique_ptr<SilhouetteExtractor> silhouettes;
   SilhouetteStyle style;
-  vtkMTimeType silhouette_camera_time = 0;
+  Viewer silhouette_viewer;  // the viewer the current edges were extracted for
   bool silhouettes_dirty = true;
   std::size_t silhouette_count = 0;
 
@@ -126,6 +135,7 @@ struct ToonRenderer::State {
   void upload_layer_textures();
   void update_silhouettes();
   void update_uniforms();
+  glm::vec3 to_render_frame(const glm::dvec3& world) const { return glm::vec3(world - origin); }
 };
 
 // Each layer slot's method is compiled in (GLINT_METHOD_k): a variant carries only the code its
@@ -219,10 +229,13 @@ void ToonRenderer::State::update_silhouettes() {
   lines_actor->SetVisibility(visible);
   if (!visible) return;
   vtkCamera* camera = renderer->GetActiveCamera();
-  if (!silhouettes_dirty && camera->GetMTime() == silhouette_camera_time) return;
-  silhouette_camera_time = camera->GetMTime();
+  // Keyed on the viewer, not the camera's modification time: zooming, the clipping planes
+  // and the view angle change the camera but not which edges are silhouettes.
+  const Viewer viewer = viewer_of(camera);
+  if (!silhouettes_dirty && viewer == silhouette_viewer) return;
+  silhouette_viewer = viewer;
   silhouettes_dirty = false;
-  const Array<glm::uvec2>& edges = silhouettes->extract(viewer_of(camera));
+  const Array<glm::uvec2>& edges = silhouettes->extract(viewer);
   vtkNew<vtkIdTypeArray> offsets, connectivity;
   offsets->SetNumberOfValues(vtkIdType(edges.size() + 1));
   connectivity->SetNumberOfValues(vtkIdType(2 * edges.size()));
@@ -242,11 +255,13 @@ void ToonRenderer::State::update_uniforms() {
   vtkUniforms* u = surface_actor->GetShaderProperty()->GetFragmentCustomUniforms();
   vtkUniforms* vu = surface_actor->GetShaderProperty()->GetVertexCustomUniforms();
   vtkCamera* camera = renderer->GetActiveCamera();
-  const Viewer viewer = viewer_of(camera);
-  const float light4[4] = {light.vector.x, light.vector.y, light.vector.z,
-                           light.kind == Light::Kind::Point ? 1.f : 0.f};
-  const float viewer4[4] = {viewer.vector.x, viewer.vector.y, viewer.vector.z,
-                            viewer.kind == Viewer::Kind::Perspective ? 1.f : 0.f};
+  const bool point_light = light.kind == Light::Kind::Point;
+  const glm::vec3 lv = point_light ? to_render_frame(glm::dvec3(light.vector)) : light.vector;
+  const bool perspective = !camera->GetParallelProjection();
+  const glm::vec3 vv = perspective ? to_render_frame(glm::make_vec3(camera->GetPosition()))
+                                   : viewer_of(camera).vector;
+  const float light4[4] = {lv.x, lv.y, lv.z, point_light ? 1.f : 0.f};
+  const float viewer4[4] = {vv.x, vv.y, vv.z, perspective ? 1.f : 0.f};
   u->SetUniform4f("glintLight", light4);
   u->SetUniform4f("glintViewer", viewer4);
   u->SetUniform3f("glintBaseColor", &base_color.x);
@@ -271,7 +286,8 @@ void ToonRenderer::State::update_uniforms() {
     const float col[4] = {l.color.x, l.color.y, l.color.z, l.intensity};
     std::copy(col, col + 4, color[i]);
     const ProjectorFrame& p = l.projector;
-    const float ce[4] = {p.center.x, p.center.y, p.center.z, p.depth_range};
+    const glm::vec3 pc = to_render_frame(glm::dvec3(p.center));
+    const float ce[4] = {pc.x, pc.y, pc.z, p.depth_range};
     const float ri[4] = {p.right.x, p.right.y, p.right.z, 1.f / p.size.x};
     const float uu[4] = {p.up.x, p.up.y, p.up.z, 1.f / p.size.y};
     const float lo[4] = {p.look.x, p.look.y, p.look.z, 0.f};
@@ -322,6 +338,7 @@ ToonRenderer::ToonRenderer() : state_(std::make_unique<State>()) {
     t = make_texture(true);  // the shader masks the footprint (projector_covers())
   s.surface_actor->SetMapper(s.surface_mapper);
   s.surface_mapper->ScalarVisibilityOff();
+  s.surface_mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
   s.surface_mapper->SetResolveCoincidentTopologyToPolygonOffset();
   s.surface_mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(1.0, 2.0);
   s.surface_actor->GetProperty()->SetTexture("glintRamp", s.ramp_texture);
@@ -331,6 +348,7 @@ ToonRenderer::ToonRenderer() : state_(std::make_unique<State>()) {
   s.install_shaders();
   s.lines_actor->SetMapper(s.lines_mapper);
   s.lines_mapper->ScalarVisibilityOff();
+  s.lines_mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
   s.lines_mapper->SetInputData(s.lines);
   s.lines_actor->GetProperty()->LightingOff();
   s.lines_actor->SetVisibility(false);
@@ -364,7 +382,11 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
                                int direction_smoothing) {
   State& s = *state_;
   s.surface = &surface;
-  s.polydata = detail::make_polydata(surface.mesh(), surface.vertex_normals());
+  const BoundingBox box = bounding_box(surface.mesh());
+  s.origin = 0.5 * (glm::dvec3(box.min) + glm::dvec3(box.max));
+  s.polydata = detail::make_polydata(surface.mesh(), surface.vertex_normals(), s.origin);
+  s.surface_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
+  s.lines_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
   Array<glm::vec3> directions(surface.mesh().vertex_count());
   for (std::size_t v = 0; v < directions.size(); ++v)
     directions[v] = curvature.principal[v].emin;
@@ -376,6 +398,10 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.map_tangent_attributes();
   s.surface_actor->SetVisibility(true);
   s.lines->SetPoints(s.polydata->GetPoints());
+  // The previous mesh's edges index into points that are gone: no lines until the next frame
+  // extracts this mesh's (VTK's bounds of the lines would read and write past the new points).
+  s.lines->SetLines(vtkNew<vtkCellArray>());
+  s.silhouette_count = 0;
   SilhouetteOptions options;
   options.border_edges = s.style.border_edges;
   options.crease_angle_degrees = s.style.crease_angle_degrees;
@@ -463,6 +489,9 @@ std::size_t ToonRenderer::silhouette_edge_count() const {
 }
 
 void ToonRenderer::prepare_frame() {
+  // Near and far planes follow the camera at every frame: zooming or orbiting after framing
+  // must never slice the model (the planes are set only by ResetCamera otherwise).
+  state_->renderer->ResetCameraClippingRange();
   state_->update_uniforms();
   state_->update_silhouettes();
 }
