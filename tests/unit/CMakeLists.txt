@@ -15,6 +15,7 @@ add_executable(glint_unit_tests
   test_halfway.cpp
   test_highlight_solver.cpp
   test_maximal_intensity.cpp
+  test_maxima_lit_and_seen.cpp
   test_mesh_io.cpp
   test_normals.cpp
   test_projector.cpp

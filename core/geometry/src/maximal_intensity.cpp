@@ -284,7 +284,9 @@ void MaximaFinder::solve(const detail::MaximaFrame& frame, const MaximaOptions& 
 #pragma omp for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       const Index f = survivors_[i];
-      if (auto m = solve_face(frame.sample(f), f, options.exact)) mine.push_back(*m);
+      if (auto m = solve_face(frame.sample(f), f, options.exact);
+          m && lit_and_seen(frame.illumination, *m))
+        mine.push_back(*m);
     }
   }
   candidates_.clear();

@@ -137,26 +137,48 @@ template bool facing_test_culls(const FaceCorners<double>&);
 template bool direction_test_culls(const FaceCorners<float>&, float);
 template bool direction_test_culls(const FaceCorners<double>&, double);
 
+namespace {
+
+// |N̂ − Ĥ| at (a, b): the angle-like distance of the exact condition.
+double normalised_residual(const FaceSample& s, double a, double b) {
+  const glm::dvec3 n = lerp3(s.n, a, b), h = lerp3(s.h, a, b);
+  if (!(glm::length(n) > 0) || !(glm::length(h) > 0))
+    return std::numeric_limits<double>::infinity();
+  return glm::length(glm::normalize(n) - glm::normalize(h));
+}
+
+// Gauss–Newton from (a, b) to the exact condition, kept only inside the triangle (within the
+// acceptance slack) and converged to kExactResidual.
+bool exact_point(const FaceSample& s, double eps, double& a, double& b, double& residual) {
+  if (!refine_exact(s, a, b)) return false;
+  if (!(a >= -eps && b >= -eps && a + b <= 1.0 + eps)) return false;
+  clamp_to_triangle(a, b);
+  residual = normalised_residual(s, a, b);
+  return residual <= kExactResidual;
+}
+
+}  // namespace
+
 std::optional<IntensityMaximum> solve_face(const FaceSample& s, Index face, bool exact) {
   const glm::dvec3 d0 = s.n[0] - s.h[0];
   const glm::dvec3 e1 = (s.n[1] - s.h[1]) - d0, e2 = (s.n[2] - s.h[2]) - d0;
   double a = 1.0 / 3.0, b = 1.0 / 3.0;
   if (!least_squares(e1, e2, -d0, a, b)) return std::nullopt;
   const double eps = acceptance_tolerance(s);
-  const bool inside = a >= -eps && b >= -eps && a + b <= 1.0 + eps;
-  double residual = glm::length(d0 + a * e1 + b * e2);
-
+  double residual = 0;
   if (exact) {
     // Refine only plausible starts; convergence elsewhere would leave the triangle anyway.
     if (!(a > -0.25 && b > -0.25 && a + b < 1.25)) return std::nullopt;
-    if (!refine_exact(s, a, b)) return std::nullopt;
-    if (!(a >= -eps && b >= -eps && a + b <= 1.0 + eps)) return std::nullopt;
-    clamp_to_triangle(a, b);
-    residual = glm::length(glm::normalize(lerp3(s.n, a, b)) - glm::normalize(lerp3(s.h, a, b)));
-    if (!(residual <= kExactResidual)) return std::nullopt;
+    if (!exact_point(s, eps, a, b, residual)) return std::nullopt;
   } else {
-    if (!inside || !(residual <= acceptance_tolerance(s))) return std::nullopt;
+    const bool inside = a >= -eps && b >= -eps && a + b <= 1.0 + eps;
+    if (!inside || !(glm::length(d0 + a * e1 + b * e2) <= eps)) return std::nullopt;
     clamp_to_triangle(a, b);
+    // The residual reported is the one at the point returned. Where the normals spread widely
+    // (a low-poly mesh) the linear point, clamped into the triangle, can be far from any point
+    // with N̂ = Ĥ; the face then keeps a maximum only if the exact condition holds in it.
+    residual = normalised_residual(s, a, b);
+    if (!(residual <= kLinearResidual) && !exact_point(s, eps, a, b, residual)) return std::nullopt;
   }
 
   const glm::dvec3 h = lerp3(s.h, a, b);
@@ -172,6 +194,16 @@ std::optional<IntensityMaximum> solve_face(const FaceSample& s, Index face, bool
   m.halfway = glm::normalize(h);
   m.residual = residual;
   return m;
+}
+
+bool lit_and_seen(const Illumination& illumination, const IntensityMaximum& m) {
+  const glm::dvec3 l = illumination.light.kind == Light::Kind::Directional
+                           ? glm::dvec3(illumination.light.vector)
+                           : glm::dvec3(illumination.light.vector) - m.position;
+  const glm::dvec3 v = illumination.viewer.kind == Viewer::Kind::Orthographic
+                           ? glm::dvec3(illumination.viewer.vector)
+                           : glm::dvec3(illumination.viewer.vector) - m.position;
+  return glm::dot(m.normal, l) > 0 && glm::dot(m.normal, v) > 0;
 }
 
 }  // namespace glint

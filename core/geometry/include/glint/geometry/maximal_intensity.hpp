@@ -52,6 +52,10 @@ struct MaximaStats {
 
 // Acceptance of the refined solution: |N̂ − Ĥ| at float precision of the inputs.
 inline constexpr double kExactResidual = 1e-5;
+// Acceptance of the linear solution, in the same absolute terms: |N̂ − Ĥ| at the point (a chord
+// of 0.05 is an angle of 2.9°). Beyond it the face keeps a maximum only where the exact condition
+// holds.
+inline constexpr double kLinearResidual = 0.05;
 
 // What one face's culling tests read: unit vertex normals, unit halfway vectors at the corners,
 // and the unit face normal. The cull runs in float, the solve in double; the tests carry a
@@ -84,7 +88,12 @@ bool direction_test_culls(const FaceCorners<T>& s, T halfway_error = 0);
 // The single solve both paths use; nullopt when the face holds no accepted maximum. A face whose
 // normals vary in one direction only (a ridge, as along a cylinder) has a line of solutions: the
 // one nearest the face's centroid is taken, and merging leaves one maximum per ridge.
+// The residual reported is |N̂ − Ĥ| at the point returned (inside the triangle), whichever solve.
 std::optional<IntensityMaximum> solve_face(const FaceSample& s, Index face, bool exact);
+// A maximum must be lit and seen: N·L > 0 and N·V > 0 with the true L and V at its position.
+// Interpolated halfway vectors can agree with N on the unlit side when L ≈ −V (a point light
+// behind the model), where the corners' halfway vectors turn wildly.
+bool lit_and_seen(const Illumination& illumination, const IntensityMaximum& m);
 
 namespace detail {
 struct MaximaFrame;
