@@ -20,15 +20,16 @@ add_library(glint_core STATIC
   src/mesh_topology.cpp
   src/morton_order.cpp
   src/normals.cpp
-  src/obj_check.cpp
-  src/off_check.cpp
-  src/ply_check.cpp
+  src/obj_parse.cpp
+  src/off_parse.cpp
+  src/ply_parse.cpp
+  src/polygon_soup.cpp
   src/polygon_triangulation.cpp
   src/projector.cpp
   src/sha256.cpp
   src/sidecar.cpp
   src/silhouette_edges.cpp
-  src/stl_check.cpp
+  src/stl_parse.cpp
   src/subdivision.cpp
   src/surface.cpp
   src/surface_pick.cpp

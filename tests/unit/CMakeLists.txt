@@ -16,6 +16,8 @@ add_executable(glint_unit_tests
   test_highlight_solver.cpp
   test_maximal_intensity.cpp
   test_maxima_lit_and_seen.cpp
+  test_parser_findings.cpp
+  test_parsers_match_openmesh.cpp
   test_mesh_io.cpp
   test_normals.cpp
   test_projector.cpp
@@ -23,7 +25,8 @@ add_executable(glint_unit_tests
   test_surface_pick.cpp
   test_topology.cpp
 )
-target_link_libraries(glint_unit_tests PRIVATE glint_test_support GTest::gtest_main)
+# OpenMesh's readers are the independent reference the parsers are compared with.
+target_link_libraries(glint_unit_tests PRIVATE glint_test_support GTest::gtest_main OpenMeshCore)
 glint_target_defaults(glint_unit_tests)
 gtest_discover_tests(glint_unit_tests
   PROPERTIES LABELS unit TIMEOUT 600

@@ -154,7 +154,7 @@ TEST(MeshIo, ConcavePolygonsTriangulateWithoutOverlap) {
 
 TEST(MeshIo, KeyholePolygonIsFlaggedWhenTheReaderDropsRepeatedCorners) {
   // assimp's concave_polygon.obj joins a hole to its outline by a cut that visits two corners
-  // twice; OpenMesh's OBJ reader drops the repeats, which the loader reports.
+  // twice; the parser drops the repeats (as OpenMesh's reader does) and the loader reports them.
   const LoadedMesh loaded = load_mesh(test::model_path("assimp/concave_polygon.obj"));
   ASSERT_EQ(loaded.report.polygons_read, 1u);
   bool warned = false;

@@ -6,19 +6,17 @@
 #include <cstring>
 #include <fstream>
 #include <istream>
-#include <mutex>
+#include <optional>
+#include <span>
 #include <sstream>
 #include <streambuf>
 
-#include <OpenMesh/Core/IO/IOManager.hh>
-#include <OpenMesh/Core/IO/MeshIO.hh>
 #include <glm/geometric.hpp>
 
 #include "glint/geometry/atomic_file.hpp"
 #include "glint/geometry/error.hpp"
 
-#include "mesh_file_check.hpp"
-#include "openmesh_soup_importer.hpp"
+#include "mesh_file_parse.hpp"
 #include "polygon_triangulation.hpp"
 
 namespace glint {
@@ -51,89 +49,19 @@ MeshFormat mesh_format_for(const std::filesystem::path& file) {
 
 namespace {
 
-// A read-only stream over bytes already in memory, so OpenMesh parses exactly the bytes that
-// were checked (no second read of a file that may have changed, no copy).
-class MemoryBuffer : public std::streambuf {
- public:
-  explicit MemoryBuffer(std::string_view bytes) {
-    char* begin = const_cast<char*>(bytes.data());
-    setg(begin, begin, begin + bytes.size());
-  }
-
- protected:
-  pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
-    char* target = dir == std::ios_base::beg   ? eback() + off
-                   : dir == std::ios_base::cur ? gptr() + off
-                                               : egptr() + off;
-    if (target < eback() || target > egptr()) return pos_type(off_type(-1));
-    setg(eback(), target, egptr());
-    return pos_type(target - eback());
-  }
-  pos_type seekpos(pos_type pos, std::ios_base::openmode mode) override {
-    return seekoff(off_type(pos), std::ios_base::beg, mode);
-  }
-};
-
-// OpenMesh reports problems on its global omerr() stream. Its disconnect() forgets a target
-// without deleting it, so the stream is rerouted once per process into one capture buffer
-// (instead of stderr, where the CLI allows exactly one error line of its own).
-struct OpenMeshMessages {
-  std::mutex mutex;
-  std::ostringstream text;
-  OpenMeshMessages() {
-    omerr().disconnect(std::cerr);
-    omerr().connect(text);
-  }
-};
-
-OpenMeshMessages& openmesh_messages() {
-  static OpenMeshMessages messages;
-  return messages;
-}
-
-detail::FileLayout check_file(std::string_view bytes, MeshFormat format, const std::string& name) {
+detail::FileLayout parse_file(std::string_view bytes, MeshFormat format, const std::string& name,
+                              detail::PolygonSoup& soup) {
   switch (format) {
     case MeshFormat::Obj:
-      return detail::check_obj(bytes, name);
+      return detail::parse_obj(bytes, name, soup);
     case MeshFormat::Off:
-      return detail::check_off(bytes, name);
+      return detail::parse_off(bytes, name, soup);
     case MeshFormat::Ply:
-      return detail::check_ply(bytes, name);
+      return detail::parse_ply(bytes, name, soup);
     case MeshFormat::Stl:
-      return detail::check_stl(bytes, name);
+      return detail::parse_stl(bytes, name, soup);
   }
   return {};
-}
-
-detail::SoupImporter read_with_openmesh(std::string_view bytes, MeshFormat format,
-                                        const detail::FileLayout& layout, const std::string& name) {
-  detail::SoupImporter soup(layout.vertices, layout.faces);
-  MemoryBuffer buffer(bytes);
-  std::istream stream(&buffer);
-  OpenMesh::IO::Options options;
-  if (layout.binary) options += OpenMesh::IO::Options::Binary;
-  bool ok = false;
-  std::string why;
-  {
-    OpenMeshMessages& messages = openmesh_messages();
-    std::lock_guard lock(messages.mutex);
-    messages.text.str("");
-    try {
-      ok = OpenMesh::IO::IOManager().read(stream, to_string(format), soup, options);
-    } catch (const std::exception& e) {
-      omerr() << e.what();
-    }
-    omerr().flush();
-    why = messages.text.str();
-  }
-  if (!ok) {
-    while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back())))
-      why.pop_back();
-    throw InputError(name, "",
-                     "OpenMesh could not read the file" + (why.empty() ? "" : ": " + why));
-  }
-  if (!soup.error.empty()) throw InputError(name, "", soup.error);
-  return soup;
 }
 
 // Repeated corners, or an area that vanishes at double precision relative to the longest edge.
@@ -150,11 +78,10 @@ bool is_degenerate(const Array<glm::vec3>& p, const glm::uvec3& t) {
 LoadedMesh load_mesh_from_bytes(std::string_view bytes, MeshFormat format,
                                 const std::string& name) {
   if (bytes.empty()) throw InputError(name, "", "file is empty");
-  detail::FileLayout layout = check_file(bytes, format, name);
-  if (layout.vertices == 0) throw InputError(name, "", "file holds no vertices");
-  if (layout.faces == 0) throw InputError(name, "", "file holds no faces (a point cloud?)");
-
-  detail::SoupImporter soup = read_with_openmesh(bytes, format, layout, name);
+  detail::PolygonSoup soup;
+  detail::FileLayout layout = parse_file(bytes, format, name, soup);
+  if (soup.positions.empty()) throw InputError(name, "", "file holds no vertices");
+  if (soup.polygon_count() == 0) throw InputError(name, "", "file holds no faces (a point cloud?)");
 
   LoadedMesh loaded;
   LoadReport& report = loaded.report;
@@ -162,53 +89,48 @@ LoadedMesh load_mesh_from_bytes(std::string_view bytes, MeshFormat format,
   report.binary = layout.binary;
   report.warnings = std::move(layout.warnings);
   report.polygons_read = soup.polygon_count();
-  if (format == MeshFormat::Stl) {
-    // OpenMesh merges STL's repeated corners and drops triangles whose corners merged.
-    if (soup.polygon_count() > layout.faces)
-      throw InputError(name, "", "OpenMesh read more triangles than the file holds");
-    report.degenerate_faces_removed = layout.faces - soup.polygon_count();
-    report.polygons_read = layout.faces;
-  } else if (soup.positions.size() != layout.vertices || soup.polygon_count() != layout.faces) {
-    throw InputError(name, "",
-                     "OpenMesh read " + std::to_string(soup.positions.size()) + " vertices and "
-                         + std::to_string(soup.polygon_count()) + " faces, but the file declares "
-                         + std::to_string(layout.vertices) + " and "
-                         + std::to_string(layout.faces));
-  }
-  if (format != MeshFormat::Stl && soup.corners.size() != layout.corners)
+  // STL repeats every corner by value; a corner repeated there is a degenerate facet, not news.
+  if (format != MeshFormat::Stl && soup.repeated_corners > 0)
     report.warnings.push_back(
-        std::to_string(layout.corners - soup.corners.size()) +
-        " repeated corners were dropped from polygons by the reader; a polygon whose hole is "
-        "joined by a cut (corners visited twice) may triangulate wrongly");
-  for (std::size_t v = 0; v < soup.positions.size(); ++v) {
-    const glm::vec3& q = soup.positions[v];
-    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
-      throw InputError(name, "vertex " + std::to_string(v), "coordinate is not a finite number");
-  }
+        std::to_string(soup.repeated_corners)
+        + " repeated corners were dropped from polygons; a polygon whose hole is joined by a cut "
+          "(corners visited twice) may triangulate wrongly");
 
   TriangleMesh& mesh = loaded.mesh;
   mesh.positions = std::move(soup.positions);
-  mesh.triangles.reserve(soup.corners.size() - 2 * soup.polygon_count());
+  std::size_t triangles = 0;
+  for (std::size_t f = 0; f < soup.polygon_count(); ++f)
+    triangles += std::max<std::size_t>(soup.offsets[f + 1] - soup.offsets[f], 2) - 2;
+  mesh.triangles.reserve(triangles);
   Array<glm::uvec3> pieces;
+  std::optional<std::size_t> first_degenerate;
   for (std::size_t f = 0; f < soup.polygon_count(); ++f) {
     const std::span<const Index> polygon(soup.corners.data() + soup.offsets[f],
                                          soup.offsets[f + 1] - soup.offsets[f]);
-    pieces.clear();
-    detail::triangulate_polygon(polygon, mesh.positions, pieces);
-    if (polygon.size() > 3) ++report.polygons_triangulated;
-    for (const glm::uvec3& t : pieces) {
-      if (is_degenerate(mesh.positions, t))
-        ++report.degenerate_faces_removed;
-      else
-        mesh.triangles.push_back(t);
+    const std::size_t before = mesh.triangles.size();
+    if (polygon.size() >= 3) {
+      pieces.clear();
+      detail::triangulate_polygon(polygon, mesh.positions, pieces);
+      if (polygon.size() > 3) ++report.polygons_triangulated;
+      for (const glm::uvec3& t : pieces) {
+        if (is_degenerate(mesh.positions, t))
+          ++report.degenerate_faces_removed;
+        else
+          mesh.triangles.push_back(t);
+      }
+    } else {
+      ++report.degenerate_faces_removed;  // fewer than three distinct corners
     }
+    if (mesh.triangles.size() == before && !first_degenerate) first_degenerate = f;
   }
   if (mesh.triangles.empty())
-    throw InputError(name, "",
-                     "all " + std::to_string(report.polygons_read) + " faces are degenerate");
+    throw InputError(name, std::string(layout.place_unit) + " " + std::to_string(soup.places[0]),
+                     "all " + std::to_string(report.polygons_read)
+                         + " faces are degenerate (repeated corners or no area), the first here");
   if (report.degenerate_faces_removed > 0)
     report.warnings.push_back(std::to_string(report.degenerate_faces_removed)
-                              + " degenerate faces removed");
+                              + " degenerate faces removed (the first at " + layout.place_unit + " "
+                              + std::to_string(soup.places[*first_degenerate]) + ")");
   return loaded;
 }
 

@@ -25,7 +25,7 @@ std::string quote(std::string_view word) {
 
 #include "glint/geometry/error.hpp"
 
-#include "mesh_file_check.hpp"
+#include "mesh_file_parse.hpp"
 
 namespace glint::detail {
 

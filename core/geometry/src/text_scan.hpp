@@ -1,6 +1,6 @@
 #pragma once
 // Small allocation-free scanners for the text mesh formats: lines with their numbers, words of a
-// line, and a word stream that spans lines. Used by the file checks before OpenMesh reads a file.
+// line, and a word stream that spans lines. Used by the mesh file parsers.
 
 #include <charconv>
 #include <cmath>

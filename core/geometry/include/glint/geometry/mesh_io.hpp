@@ -1,10 +1,10 @@
 #pragma once
-// Loading OBJ, OFF, PLY (ASCII and binary) and STL (ASCII and binary) meshes through OpenMesh.
+// Loading OBJ, OFF, PLY (ASCII and binary) and STL (ASCII and binary) meshes.
 //
-// Every file is first checked byte for byte (header claims against the file size, numbers,
-// index ranges, truncation), because OpenMesh's readers loop on or invent data for such input.
-// Only then does OpenMesh read it; polygons are triangulated and degenerate triangles removed.
-// Any problem throws glint::InputError naming the file, the place and the reason.
+// One parser per format reads the bytes once and checks everything as it goes (header claims
+// against the file size, numbers within float range, index ranges, truncation); it produces a
+// polygon soup, whose polygons are triangulated and degenerate triangles removed. Any problem
+// throws glint::InputError naming the file, the place and the reason.
 
 #include <filesystem>
 #include <string>

@@ -1,11 +1,14 @@
-// OFF: "[ST][C][N][4]OFF", then "vertices faces [edges]", then one vertex per line and one face per
-// line ("k i0 ... ik-1 [colour]"). Comments start with '#'.
+// OFF: "[ST][C][N][4]OFF", then "vertices faces [edges]" (on the keyword's line or the next), then
+// one vertex per line ("x y z [w] [normal, colour, texture values]") and one face per line
+// ("k i0 ... ik-1 [colour]"). Comments start with '#'. The format is line-oriented: values after
+// a vertex's coordinates or a face's indices belong to that line (colours, normals) and are
+// skipped, never taken as the start of the next record.
 
 #include <string>
 
 #include "glint/geometry/error.hpp"
 
-#include "mesh_file_check.hpp"
+#include "mesh_file_parse.hpp"
 #include "text_scan.hpp"
 
 namespace glint::detail {
@@ -42,7 +45,7 @@ bool valid_keyword(std::string_view word, int& coordinates) {
 
 }  // namespace
 
-FileLayout check_off(std::string_view bytes, const std::string& name) {
+FileLayout parse_off(std::string_view bytes, const std::string& name, PolygonSoup& soup) {
   require_text(bytes, name, "OFF");
   Lines lines(bytes);
   std::string_view line;
@@ -82,12 +85,17 @@ FileLayout check_off(std::string_view bytes, const std::string& name) {
                          + std::to_string(faces) + " faces, but only " + std::to_string(remaining)
                          + " bytes follow (truncated file or corrupt header)");
 
+  soup.positions.reserve(vertices);
+  soup.offsets.reserve(faces + 1);
+  soup.places.reserve(faces);
+  soup.corners.reserve(3 * faces);
   for (std::size_t v = 0; v < vertices; ++v) {
     if (!next_content_line(lines, line))
       throw InputError(name, line_place(lines.number() + 1),
                        "file ends after " + std::to_string(v) + " of " + std::to_string(vertices)
                            + " vertices (truncated)");
     Words values(line);
+    float xyz[4] = {0.f, 0.f, 0.f, 1.f};
     for (int c = 0; c < coordinates; ++c) {
       double x;
       if (!values.next(word))
@@ -98,9 +106,17 @@ FileLayout check_off(std::string_view bytes, const std::string& name) {
         throw InputError(name, line_place(lines.number()),
                          "vertex " + std::to_string(v) + " coordinate " + quote(word)
                              + " is not a finite number");
+      if (!to_coordinate(x, xyz[c]))
+        throw InputError(name, line_place(lines.number()),
+                         "vertex " + std::to_string(v) + " coordinate " + quote(word)
+                             + " is beyond single precision (±3.4e38)");
     }
+    // 4OFF: homogeneous coordinates.
+    if (coordinates == 4 && !(xyz[3] != 0.f))
+      throw InputError(name, line_place(lines.number()),
+                       "vertex " + std::to_string(v) + " has the homogeneous coordinate 0");
+    soup.positions.emplace_back(xyz[0] / xyz[3], xyz[1] / xyz[3], xyz[2] / xyz[3]);
   }
-  std::size_t layout_corners = 0;
   for (std::size_t f = 0; f < faces; ++f) {
     if (!next_content_line(lines, line))
       throw InputError(name, line_place(lines.number() + 1),
@@ -113,7 +129,6 @@ FileLayout check_off(std::string_view bytes, const std::string& name) {
       throw InputError(name, line_place(lines.number()),
                        "face " + std::to_string(f) + " starts with " + quote(word)
                            + "; a face needs a corner count of at least 3");
-    layout_corners += std::size_t(corners);
     for (std::int64_t c = 0; c < corners; ++c) {
       std::int64_t index = -1;
       if (!values.next(word))
@@ -124,12 +139,11 @@ FileLayout check_off(std::string_view bytes, const std::string& name) {
         throw InputError(name, line_place(lines.number()),
                          "face " + std::to_string(f) + " refers to vertex " + quote(word) + ", "
                              + vertex_range(vertices));
+      soup.add_corner(static_cast<Index>(index));
     }
+    soup.end_polygon(lines.number());
   }
   FileLayout layout;
-  layout.vertices = vertices;
-  layout.faces = faces;
-  layout.corners = layout_corners;
   if (next_content_line(lines, line))
     layout.warnings.push_back("content after the last face (from line "
                               + std::to_string(lines.number()) + ") was ignored");

@@ -13,7 +13,7 @@
 
 #include "glint/geometry/error.hpp"
 
-#include "mesh_file_check.hpp"
+#include "mesh_file_parse.hpp"
 #include "text_scan.hpp"
 
 namespace glint::detail {
@@ -145,6 +145,7 @@ class BodyWalker {
                                         : "byte " + std::to_string(pos_);
   }
   std::size_t remaining() const { return bytes_.size() - pos_; }
+  std::size_t line() const { return words_.line(); }
 
  private:
   std::string_view bytes_;
@@ -157,7 +158,7 @@ class BodyWalker {
 
 }  // namespace
 
-FileLayout check_ply(std::string_view bytes, const std::string& name) {
+FileLayout parse_ply(std::string_view bytes, const std::string& name, PolygonSoup& soup) {
   Lines lines(bytes);
   std::string_view line, word;
   if (!lines.next(line) || line != "ply")
@@ -224,20 +225,35 @@ FileLayout check_ply(std::string_view bytes, const std::string& name) {
   const Element* vertex = nullptr;
   const Element* face = nullptr;
   for (const Element& e : elements) {
-    if (e.name == "vertex") vertex = &e;
-    if (e.name == "face") face = &e;
+    if (e.name == "vertex") {
+      if (vertex) throw InputError(name, line_place(e.header_line), "a second vertex element");
+      vertex = &e;
+    }
+    if (e.name == "face") {
+      if (face) throw InputError(name, line_place(e.header_line), "a second face element");
+      face = &e;
+    }
   }
   if (!vertex) throw InputError(name, "header", "no vertex element");
-  int coordinates = 0;
-  for (const Property& p : vertex->properties)
-    coordinates += role_of(*vertex, p) == Role::Coordinate;
-  if (coordinates != 3)
+  // Which coordinate each vertex property holds (-1: none); x, y and z exactly once each.
+  std::vector<int> axis(vertex->properties.size(), -1);
+  int seen[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < vertex->properties.size(); ++i) {
+    const Property& p = vertex->properties[i];
+    if (role_of(*vertex, p) != Role::Coordinate) continue;
+    axis[i] = p.name[0] - 'x';
+    if (++seen[axis[i]] > 1)
+      throw InputError(name, line_place(vertex->header_line),
+                       "vertex element has the property " + quote(p.name) + " twice");
+  }
+  if (!seen[0] || !seen[1] || !seen[2])
     throw InputError(name, "header", "vertex element lacks x, y and z properties");
   if (face) {
-    bool has_indices = false;
+    int lists = 0;
     for (const Property& p : face->properties)
-      has_indices |= role_of(*face, p) == Role::FaceIndices;
-    if (!has_indices) throw InputError(name, "header", "face element lacks a vertex_indices list");
+      lists += role_of(*face, p) == Role::FaceIndices;
+    if (lists == 0) throw InputError(name, "header", "face element lacks a vertex_indices list");
+    if (lists > 1) throw InputError(name, "header", "face element has two vertex index lists");
   }
 
   // Header claims against the size of the body: every record needs its fixed part (binary) or
@@ -259,11 +275,20 @@ FileLayout check_ply(std::string_view bytes, const std::string& name) {
   BodyWalker walk(bytes, lines.offset(), lines.number() + 1, *encoding, name);
   FileLayout layout;
   layout.binary = *encoding != Encoding::Ascii;
-  layout.vertices = vertex->count;
-  layout.faces = face ? face->count : 0;
+  if (layout.binary) layout.place_unit = "face";
+  // Every element with properties passed the size check above, so these counts are bounded
+  // by the file's size.
+  soup.positions.assign(vertex->count, glm::vec3(0.f));
+  if (face) {
+    soup.offsets.reserve(face->count + 1);
+    soup.places.reserve(face->count);
+  }
   for (const Element& e : elements) {
+    if (e.properties.empty()) continue;  // records without values: nothing to read
+    const bool is_vertex = &e == vertex;
     for (std::size_t r = 0; r < e.count; ++r) {
-      for (const Property& p : e.properties) {
+      for (std::size_t pi = 0; pi < e.properties.size(); ++pi) {
+        const Property& p = e.properties[pi];
         const Role role = role_of(e, p);
         const ValueName what{e, r, p};
         if (!p.list) {
@@ -271,10 +296,18 @@ FileLayout check_ply(std::string_view bytes, const std::string& name) {
           if (role == Role::Coordinate && !std::isfinite(v))
             throw InputError(name, walk.place(),
                              "vertex " + std::to_string(r) + " has a non-finite " + p.name);
+          if (is_vertex && axis[pi] >= 0
+              && !to_coordinate(v, soup.positions[r][glm::length_t(axis[pi])]))
+            throw InputError(name, walk.place(),
+                             "vertex " + std::to_string(r) + " has " + p.name
+                                 + " beyond single precision (±3.4e38)");
           continue;
         }
         const double count = walk.value(p.count_type, ValueName{e, r, p, " (list length)"});
         const std::size_t item_bytes = *encoding == Encoding::Ascii ? 2 : p.type.bytes;
+        if (!std::isfinite(count) || count != std::floor(count))
+          throw InputError(name, walk.place(),
+                           what.text() + " has a list length that is not a whole number");
         if (count < 0 || count > double(walk.remaining() / item_bytes + 1))
           throw InputError(name, walk.place(),
                            what.text() + " claims a list of "
@@ -285,16 +318,18 @@ FileLayout check_ply(std::string_view bytes, const std::string& name) {
                            "face " + std::to_string(r) + " has "
                                + std::to_string(static_cast<long long>(count))
                                + " corners; a face needs at least 3");
-        if (role == Role::FaceIndices) layout.corners += static_cast<std::size_t>(count);
         for (std::size_t i = 0; i < static_cast<std::size_t>(count); ++i) {
           const double v = walk.value(p.type, what);
-          if (role == Role::FaceIndices
-              && (v < 0 || v >= double(vertex->count) || v != std::floor(v)))
+          if (role != Role::FaceIndices) continue;
+          if (!(v >= 0 && v < double(vertex->count) && v == std::floor(v)))
             throw InputError(name, walk.place(),
                              "face " + std::to_string(r) + " refers to vertex "
-                                 + std::to_string(static_cast<long long>(v)) + ", "
-                                 + vertex_range(vertex->count));
+                                 + (std::isfinite(v) ? std::to_string(static_cast<long long>(v))
+                                                     : std::string("'nan'"))
+                                 + ", " + vertex_range(vertex->count));
+          soup.add_corner(static_cast<Index>(v));
         }
+        if (role == Role::FaceIndices) soup.end_polygon(layout.binary ? r : walk.line());
       }
     }
   }

@@ -1,15 +1,18 @@
 // STL: binary (80-byte header, uint32 triangle count, 50 bytes per triangle) or ASCII
 // ("solid", then "facet normal n n n / outer loop / vertex x y z ×3 / endloop / endfacet",
-// "endsolid"). The file size decides: a binary file's size is exactly 84 + 50·count; a binary
-// header may itself begin with "solid", so the size rule comes first.
+// "endsolid", read word by word: line breaks carry no meaning). The file size decides: a binary
+// file's size is exactly 84 + 50·count; a binary header may itself begin with "solid", so the
+// size rule comes first. STL stores every triangle's corners by value: corners at exactly the
+// same position are one vertex (VertexWelder), so that neighbouring facets connect.
 
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <unordered_map>
 
 #include "glint/geometry/error.hpp"
 
-#include "mesh_file_check.hpp"
+#include "mesh_file_parse.hpp"
 #include "text_scan.hpp"
 
 namespace glint::detail {
@@ -43,28 +46,72 @@ float read_f32_le(const char* p) {
   return f;
 }
 
-FileLayout check_binary(std::string_view bytes, const std::string& name, std::size_t triangles) {
+// Joins corners with bit-identical coordinates (−0 and +0 are one position).
+class VertexWelder {
+ public:
+  VertexWelder(PolygonSoup& soup, std::size_t triangles) : soup_(soup) {
+    index_.reserve(3 * triangles);
+    soup_.positions.reserve(3 * triangles);
+    soup_.corners.reserve(3 * triangles);
+    soup_.offsets.reserve(triangles + 1);
+    soup_.places.reserve(triangles);
+  }
+  void corner(float x, float y, float z) {
+    const Key key{bits(x), bits(y), bits(z)};
+    const auto [at, added] = index_.try_emplace(key, Index(soup_.positions.size()));
+    if (added) soup_.positions.emplace_back(x, y, z);
+    soup_.add_corner(at->second);
+  }
+
+ private:
+  struct Key {
+    std::uint32_t x, y, z;
+    bool operator==(const Key&) const = default;
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      return (std::size_t(k.x) * 0x9E3779B97F4A7C15ull) ^ (std::size_t(k.y) * 0xC2B2AE3D27D4EB4Full)
+             ^ (std::size_t(k.z) * 0x165667B19E3779F9ull);
+    }
+  };
+  static std::uint32_t bits(float f) {
+    if (f == 0.f) f = 0.f;
+    std::uint32_t b;
+    std::memcpy(&b, &f, 4);
+    return b;
+  }
+  PolygonSoup& soup_;
+  std::unordered_map<Key, Index, Hash> index_;
+};
+
+FileLayout parse_binary(std::string_view bytes, const std::string& name, std::size_t triangles,
+                        PolygonSoup& soup) {
+  VertexWelder welder(soup, triangles);
   for (std::size_t t = 0; t < triangles; ++t) {
     const char* record = bytes.data() + 84 + 50 * t;
+    float c[9];
     for (int k = 0; k < 9; ++k) {
-      if (!std::isfinite(read_f32_le(record + 12 + 4 * k)))
+      c[k] = read_f32_le(record + 12 + 4 * k);
+      if (!std::isfinite(c[k]))
         throw InputError(name, "triangle " + std::to_string(t),
                          "vertex " + std::to_string(k / 3) + " has a non-finite coordinate");
     }
+    for (int k = 0; k < 3; ++k)
+      welder.corner(c[3 * k], c[3 * k + 1], c[3 * k + 2]);
+    soup.end_polygon(t);
   }
   FileLayout layout;
   layout.binary = true;
-  layout.faces = triangles;
-  layout.vertices = 3 * triangles;
-  layout.corners = 3 * triangles;
+  layout.place_unit = "facet";
   return layout;
 }
 
 class AsciiStl {
  public:
-  AsciiStl(std::string_view bytes, const std::string& name) : words_(bytes, 0, 1), name_(name) {}
+  AsciiStl(std::string_view bytes, const std::string& name, PolygonSoup& soup)
+      : words_(bytes, 0, 1), name_(name), soup_(soup), welder_(soup, bytes.size() / 200) {}
 
-  FileLayout check() {
+  FileLayout parse() {
     FileLayout layout;
     std::string_view word;
     bool in_solid = false;
@@ -77,15 +124,14 @@ class AsciiStl {
         words_.skip_line();
         in_solid = false;
       } else if (iequals(word, "facet")) {
+        const std::size_t line = words_.line();
         facet();
-        ++layout.faces;
+        soup_.end_polygon(line);
       } else {
         fail("expected 'facet' or 'endsolid', found " + quote(word));
       }
     }
     if (in_solid) layout.warnings.push_back("ASCII STL ends without 'endsolid'");
-    layout.vertices = 3 * layout.faces;
-    layout.corners = 3 * layout.faces;
     return layout;
   }
 
@@ -102,24 +148,30 @@ class AsciiStl {
       fail("expected '" + std::string(keyword) + "', found " + quote(word));
   }
 
-  void numbers(int count, bool finite) {
+  // Reads `count` numbers into `out` (may be null: the facet normal, which is not used and may
+  // be anything a writer produced, NaN included).
+  void numbers(int count, float* out) {
     std::string_view word;
     for (int i = 0; i < count; ++i) {
       double x;
       if (!words_.next(word)) fail("file ends inside a facet (truncated)");
-      if (finite ? !parse_finite(word, x) : !parse_double(word, x))
-        fail(quote(word) + (finite ? " is not a finite number" : " is not a number"));
+      if (out ? !parse_finite(word, x) : !parse_double(word, x))
+        fail(quote(word) + (out ? " is not a finite number" : " is not a number"));
+      if (out && !to_coordinate(x, out[i]))
+        fail(quote(word) + " is beyond single precision (±3.4e38)");
     }
   }
 
   void facet() {
     expect("normal");
-    numbers(3, false);
+    numbers(3, nullptr);
     expect("outer");
     expect("loop");
     for (int v = 0; v < 3; ++v) {
       expect("vertex");
-      numbers(3, true);
+      float p[3];
+      numbers(3, p);
+      welder_.corner(p[0], p[1], p[2]);
     }
     expect("endloop");
     expect("endfacet");
@@ -127,15 +179,23 @@ class AsciiStl {
 
   WordStream words_;
   const std::string& name_;
+  PolygonSoup& soup_;
+  VertexWelder welder_;
 };
+
+bool is_text(std::string_view bytes) {
+  return bytes.find('\0') == std::string_view::npos;
+}
 
 }  // namespace
 
-FileLayout check_stl(std::string_view bytes, const std::string& name) {
+FileLayout parse_stl(std::string_view bytes, const std::string& name, PolygonSoup& soup) {
   if (bytes.size() >= 84) {
     const std::size_t triangles = read_u32_le(bytes.data() + 80);
-    if (bytes.size() == 84 + 50 * triangles) return check_binary(bytes, name, triangles);
-    if (!starts_with_solid(bytes))
+    if (bytes.size() == 84 + 50 * triangles) return parse_binary(bytes, name, triangles, soup);
+    // A header beginning with "solid" makes a binary file look like ASCII: binary data in it
+    // tells them apart, and the binary reading's own error is the one that explains.
+    if (!starts_with_solid(bytes) || !is_text(bytes))
       throw InputError(name, "header",
                        "binary STL header claims " + std::to_string(triangles)
                            + " triangles, which need " + std::to_string(84 + 50 * triangles)
@@ -145,7 +205,7 @@ FileLayout check_stl(std::string_view bytes, const std::string& name) {
     throw InputError(name, "", "not an STL file: too short for binary STL and no 'solid' keyword");
   }
   require_text(bytes, name, "ASCII STL");
-  return AsciiStl(bytes, name).check();
+  return AsciiStl(bytes, name, soup).parse();
 }
 
 }  // namespace glint::detail

@@ -5,7 +5,7 @@
 
 #include "glint/geometry/error.hpp"
 
-#include "mesh_file_check.hpp"
+#include "mesh_file_parse.hpp"
 #include "text_scan.hpp"
 
 namespace glint::detail {
@@ -19,7 +19,7 @@ std::string_view vertex_part(std::string_view corner) {
 
 }  // namespace
 
-FileLayout check_obj(std::string_view bytes, const std::string& name) {
+FileLayout parse_obj(std::string_view bytes, const std::string& name, PolygonSoup& soup) {
   require_text(bytes, name, "OBJ");
   FileLayout layout;
   Lines lines(bytes);
@@ -29,18 +29,24 @@ FileLayout check_obj(std::string_view bytes, const std::string& name) {
     Words words(line);
     std::string_view keyword, word;
     if (!words.next(keyword) || keyword.front() == '#') continue;
+    const std::size_t vertices = soup.positions.size();
     if (keyword == "v") {
+      float xyz[3];
       for (int c = 0; c < 3; ++c) {
         double x;
         if (!words.next(word))
           throw InputError(name, line_place(lines.number()),
-                           "vertex " + std::to_string(layout.vertices + 1) + " has "
-                               + std::to_string(c) + " coordinates, expected 3");
+                           "vertex " + std::to_string(vertices + 1) + " has " + std::to_string(c)
+                               + " coordinates, expected 3");
         if (!parse_finite(word, x))
           throw InputError(name, line_place(lines.number()),
                            "vertex coordinate " + quote(word) + " is not a finite number");
+        if (!to_coordinate(x, xyz[c]))
+          throw InputError(name, line_place(lines.number()),
+                           "vertex coordinate " + quote(word)
+                               + " is beyond single precision (±3.4e38)");
       }
-      ++layout.vertices;
+      soup.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
     } else if (keyword == "f") {
       int corners = 0;
       while (words.next(word)) {
@@ -50,19 +56,18 @@ FileLayout check_obj(std::string_view bytes, const std::string& name) {
           throw InputError(name, line_place(lines.number()),
                            "face corner " + quote(word) + " does not start with a vertex index");
         const std::int64_t resolved =
-            index > 0 ? index - 1 : static_cast<std::int64_t>(layout.vertices) + index;
-        if (resolved < 0 || static_cast<std::size_t>(resolved) >= layout.vertices)
-          throw InputError(
-              name, line_place(lines.number()),
-              "face refers to vertex " + quote(v) + ", " + vertex_range(layout.vertices, 1));
+            index > 0 ? index - 1 : static_cast<std::int64_t>(vertices) + index;
+        if (resolved < 0 || static_cast<std::size_t>(resolved) >= vertices)
+          throw InputError(name, line_place(lines.number()),
+                           "face refers to vertex " + quote(v) + ", " + vertex_range(vertices, 1));
+        soup.add_corner(static_cast<Index>(resolved));
         ++corners;
       }
       if (corners < 3)
         throw InputError(
             name, line_place(lines.number()),
             "face has " + std::to_string(corners) + " corners; a face needs at least 3");
-      ++layout.faces;
-      layout.corners += std::size_t(corners);
+      soup.end_polygon(lines.number());
     } else if (keyword == "vt" || keyword == "vn" || keyword == "vp" || keyword == "g"
                || keyword == "o" || keyword == "s" || keyword == "usemtl" || keyword == "mtllib"
                || keyword == "l" || keyword == "p") {

@@ -11,7 +11,7 @@
 
 #include "glint/geometry/triangle_mesh.hpp"
 
-namespace glint::detail {
+namespace glint::test {
 
 class SoupImporter final : public OpenMesh::IO::BaseImporter {
  public:
@@ -128,4 +128,4 @@ class SoupImporter final : public OpenMesh::IO::BaseImporter {
   std::size_t max_faces_;
 };
 
-}  // namespace glint::detail
+}  // namespace glint::test

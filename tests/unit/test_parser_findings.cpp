@@ -1,0 +1,168 @@
+// The fuzzer's findings in the mesh parsers (tests/data/repro), each pinned down: the files that
+// were read with silently wrong geometry now read right, the ones that hung, threw an internal
+// error or hit undefined behaviour now give a clear message with the place, and a few unclear
+// messages are clear. The answers come from reading each file by hand.
+
+#include <chrono>
+#include <cstring>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "glint/geometry/error.hpp"
+#include "glint/geometry/mesh_io.hpp"
+#include "glint/geometry/mesh_report.hpp"
+
+#include "models.hpp"
+
+namespace glint {
+namespace {
+
+std::filesystem::path repro(const std::string& name) {
+  return test::test_data_path("repro/" + name);
+}
+
+std::string error_of(const std::string& bytes, MeshFormat format) {
+  try {
+    load_mesh_from_bytes(bytes, format, "test");
+  } catch (const InputError& e) {
+    return e.detail();
+  }
+  ADD_FAILURE() << "loaded although broken:\n" << bytes;
+  return {};
+}
+
+std::string error_of(const std::filesystem::path& file) {
+  try {
+    load_mesh(file);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    return e.detail();
+  }
+  ADD_FAILURE() << file << " loaded although broken";
+  return {};
+}
+
+void expect_contains(const std::string& message, const std::string& part) {
+  EXPECT_NE(message.find(part), std::string::npos) << "message: " << message;
+}
+
+TEST(ParserFindings, OffHeaderWithoutEdgeCountKeepsEveryValueInPlace) {
+  const LoadedMesh m = load_mesh(repro("silent_shift_no_edge_count.off"));
+  ASSERT_EQ(m.mesh.vertex_count(), 4u);
+  ASSERT_EQ(m.mesh.face_count(), 2u);
+  const BoundingBox box = bounding_box(m.mesh);
+  EXPECT_EQ(box.max, glm::vec3(5, 6, 7));
+  EXPECT_EQ(box.min, glm::vec3(0, 0, 0));
+  EXPECT_EQ(m.mesh.positions[0], glm::vec3(5, 6, 7));
+  EXPECT_EQ(m.mesh.triangles[1], glm::uvec3(1, 2, 3));
+}
+
+TEST(ParserFindings, OffFaceColourBelongsToItsLine) {
+  const LoadedMesh m = load_mesh(repro("silent_face_colour_shift.off"));
+  ASSERT_EQ(m.mesh.face_count(), 2u);
+  EXPECT_EQ(m.report.degenerate_faces_removed, 0u);
+  EXPECT_EQ(m.mesh.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(m.mesh.triangles[1], glm::uvec3(1, 3, 2));
+}
+
+TEST(ParserFindings, OffTrailingTokenNeitherHangsNorShiftsTheNextFace) {
+  const auto start = std::chrono::steady_clock::now();
+  const LoadedMesh m = load_mesh(repro("hang_face_trailing_token.off"));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+  ASSERT_EQ(m.mesh.face_count(), 2u);
+  EXPECT_EQ(m.mesh.triangles[0], glm::uvec3(0, 1, 2));
+  EXPECT_EQ(m.mesh.triangles[1], glm::uvec3(0, 2, 1));
+}
+
+TEST(ParserFindings, StlVerticesOnOneLineAreThreeCorners) {
+  const LoadedMesh m = load_mesh(repro("silent_stl_vertices_on_one_line.stl"));
+  ASSERT_EQ(m.mesh.face_count(), 3u);
+  EXPECT_EQ(m.report.degenerate_faces_removed, 0u);
+  EXPECT_EQ(m.mesh.vertex_count(), 7u);  // the first and last facets share an edge
+  EXPECT_EQ(bounding_box(m.mesh).max, glm::vec3(6, 6, 5));
+}
+
+TEST(ParserFindings, RepeatedCornersLeaveNoShortPolygonForTheTriangulation) {
+  // Faces such as "4 1 2 2 22" drop to three corners, and the reader's reservation of
+  // "corners − 2 × polygons" wrapped; the file is valid OFF (a stray 'm' is a face colour).
+  const LoadedMesh r = load_mesh(repro("reserve_underflow.off"));
+  EXPECT_EQ(r.report.polygons_read, 25u);
+  for (const glm::uvec3& t : r.mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      ASSERT_LT(t[k], r.mesh.vertex_count());
+  // The same kind of face in a small file, with the repeated corner counted.
+  const LoadedMesh m = load_mesh_from_bytes(
+      "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n4 0 1 1 2\n3 1 3 2\n", MeshFormat::Off, "t.off");
+  EXPECT_EQ(m.mesh.face_count(), 2u);
+  bool warned = false;
+  for (const std::string& w : m.report.warnings)
+    warned |= w.rfind("1 repeated corners", 0) == 0;
+  EXPECT_TRUE(warned);
+}
+
+TEST(ParserFindings, CoordinateBeyondFloatIsANumberError) {
+  expect_contains(error_of(repro("internal_error_ply_1e300_coord.ply")),
+                  "line 10: vertex 0 has x beyond single precision");
+  expect_contains(error_of("OFF\n3 1 0\n1e39 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshFormat::Off),
+                  "line 3: vertex 0 coordinate '1e39' is beyond single precision");
+  expect_contains(error_of("v 0 0 -1e39\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", MeshFormat::Obj),
+                  "line 1: vertex coordinate '-1e39' is beyond single precision");
+}
+
+TEST(ParserFindings, PropertylessPlyElementIsSkippedAtOnce) {
+  const auto start = std::chrono::steady_clock::now();
+  const LoadedMesh m = load_mesh(repro("hang_ply_propertyless_element.ply"));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+  EXPECT_EQ(m.mesh.face_count(), 1u);
+}
+
+TEST(ParserFindings, PlyListLengthsMustBeWholeNumbers) {
+  expect_contains(error_of(repro("ub_ply_nan_list_count.ply")),
+                  "line 13: face 0 property vertex_indices has a list length that is not a whole");
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n";
+  expect_contains(error_of(header + "3.5 0 1 2\n", MeshFormat::Ply), "not a whole number");
+  expect_contains(error_of(header + "inf 0 1 2\n", MeshFormat::Ply), "not a whole number");
+}
+
+TEST(ParserFindings, ObjRepeatedCornerNamesItsLine) {
+  expect_contains(error_of(repro("unclear_obj_repeated_corner.obj")),
+                  "line 4: all 1 faces are degenerate");
+}
+
+TEST(ParserFindings, OffCountsOnTheKeywordLine) {
+  const LoadedMesh m =
+      load_mesh_from_bytes("OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshFormat::Off, "t.off");
+  EXPECT_EQ(m.mesh.face_count(), 1u);
+}
+
+TEST(ParserFindings, PlyPropertiesAndElementsInAnyOrderButNoneTwice) {
+  const std::string duplicate =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float x\n"
+      "property float y\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  expect_contains(error_of(duplicate, MeshFormat::Ply), "has the property 'x' twice");
+  // Faces before vertices, a signed 8-bit list count: both are valid PLY.
+  const LoadedMesh m = load_mesh_from_bytes(
+      "ply\nformat ascii 1.0\nelement face 1\nproperty list int8 int vertex_indices\n"
+      "element vertex 3\nproperty float z\nproperty float y\nproperty float x\nend_header\n"
+      "3 0 1 2\n0 0 0\n0 0 1\n0 2 0\n",
+      MeshFormat::Ply, "t.ply");
+  ASSERT_EQ(m.mesh.face_count(), 1u);
+  EXPECT_EQ(m.mesh.positions[1], glm::vec3(1, 0, 0));  // z y x order honoured
+  EXPECT_EQ(m.mesh.positions[2], glm::vec3(0, 2, 0));
+}
+
+TEST(ParserFindings, BinaryStlWithSolidHeaderReportsItsCount) {
+  std::string bytes(84 + 50, '\0');
+  std::memcpy(bytes.data(), "solid made by an exporter", 25);
+  const std::uint32_t claimed = 7;
+  std::memcpy(bytes.data() + 80, &claimed, 4);
+  expect_contains(error_of(bytes, MeshFormat::Stl), "binary STL header claims 7 triangles");
+}
+
+}  // namespace
+}  // namespace glint
