@@ -12,7 +12,7 @@ packages=(
   qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins libvtk9-dev libopenmesh-dev libglm-dev libeigen3-dev
   nlohmann-json3-dev libassimp-dev libpng-dev libx11-dev
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev python3-jsonschema
   # headless OpenGL for render and UI tests: Xvfb with Mesa's llvmpipe
   xvfb xauth libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core
 )

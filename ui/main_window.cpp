@@ -394,12 +394,15 @@ void MainWindow::open_demo() {
                    .arg(QString::fromStdString(demo.string())));
     return;
   }
-  // The demo starts fresh: its document is not read from (or saved next to) the shared model.
-  const std::filesystem::path sidecar =
-      std::filesystem::temp_directory_path(ec) / "glint-demo" / "bear.glint.json";
-  std::filesystem::create_directories(sidecar.parent_path(), ec);
+  // The demo starts fresh in a folder of its own, with its own copy of the model: its document
+  // is neither read from nor saved next to the shared model, and names the copy relatively.
+  const std::filesystem::path folder = std::filesystem::temp_directory_path(ec) / "glint-demo";
+  const std::filesystem::path model = folder / demo.filename();
+  const std::filesystem::path sidecar = folder / "bear.glint.json";
+  std::filesystem::create_directories(folder, ec);
   std::filesystem::remove(sidecar, ec);
-  open(demo, sidecar);
+  std::filesystem::copy_file(demo, model, std::filesystem::copy_options::overwrite_existing, ec);
+  open(ec ? demo : model, sidecar);
 }
 
 void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {

@@ -28,7 +28,8 @@ set(glint_ui_test_functions
   cancellingALoadKeepsTheDocument
   commandLineHelpErrorsAndScreenshot
   compareViewMeasuresCoverage
-  zoomAndReopenKeepTheModelInView)
+  zoomAndReopenKeepTheModelInView
+  savedFilesStayBelowTheDocument)
 foreach(fn IN LISTS glint_ui_test_functions)
   add_test(NAME Studio.${fn} COMMAND glint_ui_tests ${fn})
   set_tests_properties(Studio.${fn} PROPERTIES LABELS ui TIMEOUT 300

@@ -633,6 +633,44 @@ class StudioTest : public QObject {
     QVERIFY2(reopened > 2000, qPrintable(QString("model pixels %1").arg(reopened)));
   }
 
+  // Every file a saved sidecar names lies below its folder: the model (a save elsewhere is
+  // refused, the document kept) and textures (an imported PNG from elsewhere is copied in, the
+  // original never written).
+  void savedFilesStayBelowTheDocument() {
+    const std::filesystem::path folder = dir() / "below";
+    const std::filesystem::path elsewhere = dir() / "elsewhere";
+    std::filesystem::create_directories(folder);
+    std::filesystem::create_directories(elsewhere);
+    const std::filesystem::path model = folder / "bear.off";
+    std::filesystem::copy_file(kBear, model, std::filesystem::copy_options::overwrite_existing);
+    const std::filesystem::path png = elsewhere / "dot.png";
+    write_png(make_builtin_texture("disc"), png);
+    const auto png_time = std::filesystem::last_write_time(png);
+    StudioFixture f;
+    QVERIFY(f.open(model));
+    QVERIFY(f.window().texture_library()->import_file(QString::fromStdString(png.string())));
+    const std::string imported = f.document().highlights().layers[0].texture;
+    QVERIFY2(imported.rfind("..", 0) == 0, imported.c_str());
+    // Saved where the model is not below: refused with a message, nothing written.
+    QVERIFY(!f.window().save_as(elsewhere / "bear.glint.json"));
+    QVERIFY(f.error_text && f.error_text->contains("relative path"));
+    QVERIFY(!std::filesystem::exists(elsewhere / "bear.glint.json"));
+    QVERIFY(f.document().modified());
+    // Saved beside the model: the texture is copied below the document.
+    f.error_text.reset();
+    QVERIFY(f.window().save());
+    const HighlightDocument saved = load_sidecar(sidecar_path_for(model));
+    QCOMPARE(saved.model_file, std::string("bear.off"));
+    const std::string copied = saved.layers[0].texture;
+    QVERIFY2(copied.rfind("bear.textures/", 0) == 0, copied.c_str());
+    QVERIFY(std::filesystem::exists(folder / copied));
+    QCOMPARE(differing_pixels(read_png(folder / copied), read_png(png)), std::size_t(0));
+    QVERIFY(std::filesystem::last_write_time(png) == png_time);
+    StudioFixture g;
+    QVERIFY2(g.open(sidecar_path_for(model)), qPrintable(g.error_text.value_or("")));
+    QCOMPARE(g.document().highlights().layers[0].texture, copied);
+  }
+
   void documentationScreenshots() {
     const QString out = qEnvironmentVariable("GLINT_DOC_SCREENSHOTS");
     if (out.isEmpty()) QSKIP("set GLINT_DOC_SCREENSHOTS to a folder to write the screenshots");

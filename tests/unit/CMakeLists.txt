@@ -22,11 +22,15 @@ add_executable(glint_unit_tests
   test_normals.cpp
   test_projector.cpp
   test_sidecar.cpp
+  test_sidecar_findings.cpp
   test_surface_pick.cpp
   test_topology.cpp
 )
 # OpenMesh's readers are the independent reference the parsers are compared with.
 target_link_libraries(glint_unit_tests PRIVATE glint_test_support GTest::gtest_main OpenMeshCore)
+target_compile_definitions(glint_unit_tests PRIVATE
+  GLINT_SCHEMA_VALIDATOR="${PROJECT_SOURCE_DIR}/tests/schema/validate_sidecars.py"
+  GLINT_SIDECAR_SCHEMA="${PROJECT_SOURCE_DIR}/docs/sidecar.schema.json")
 glint_target_defaults(glint_unit_tests)
 gtest_discover_tests(glint_unit_tests
   PROPERTIES LABELS unit TIMEOUT 600

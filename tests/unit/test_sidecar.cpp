@@ -132,7 +132,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadSidecar{"unsorted-faces.glint.json",
                    "/layers/0/region/faces/2: face indices must increase"},
         BadSidecar{"bad-sigma.glint.json",
-                   "/projector/sigma: expected a number between 0.000001 and 0.999999"}),
+                   "/projector/sigma: expected a number between 1e-06 and 0.999999"}),
     [](const auto& param_info) {
       std::string name = param_info.param.file;
       for (char& c : name)

@@ -123,33 +123,63 @@ void StudioDocument::save(const std::filesystem::path& sidecar, const CameraStat
   HighlightDocument out = highlights_;
   const std::filesystem::path new_base = sidecar.parent_path();
   std::error_code ec;
+  // The sidecar names the model relative to its own folder, never above it (a sidecar must not
+  // lead a reader outside its folder): refused before anything is written.
+  const std::filesystem::path model_file =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(model_->path, ec), ec)
+          .lexically_relative(
+              std::filesystem::weakly_canonical(std::filesystem::absolute(new_base, ec), ec));
+  if (model_file.empty() || *model_file.begin() == "..")
+    throw InputError(sidecar.string(), "",
+                     "a document is saved in its model's folder or a folder above it, so that it "
+                     "names the model by a relative path; "
+                         + model_->path.string() + " is not below " + new_base.string());
+  // A texture file outside the document's folder (imported from elsewhere) is copied into
+  // `<stem>.textures/`: the sidecar names only files below its folder, and painting never writes
+  // back to someone else's file.
+  auto outside = [](const std::filesystem::path& relative) {
+    return relative.empty() || relative.is_absolute() || *relative.begin() == "..";
+  };
   if (std::filesystem::absolute(new_base, ec)
       != std::filesystem::absolute(textures_.base_dir(), ec)) {
     // Saved elsewhere: textures on disk are named again relative to the new folder; unsaved ones
     // keep their relative names and are written there.
-    for (HighlightLayer& l : out.layers) {
-      if (TextureStore::is_builtin(l.texture) || textures_.unsaved(l.texture)) continue;
-      const std::filesystem::path file = textures_.file_for(l.texture);
-      std::filesystem::path relative = std::filesystem::absolute(file, ec).lexically_relative(
-          std::filesystem::absolute(new_base, ec));
-      if (!relative.empty()) l.texture = relative.generic_string();
-    }
     TextureStore moved;
     moved.set_base_dir(new_base);
     for (std::size_t i = 0; i < out.layers.size(); ++i) {
+      HighlightLayer& l = out.layers[i];
       const std::string& old_id = highlights_.layers[i].texture;
-      if (const Image* image = textures_.find(old_id))
-        moved.put(out.layers[i].texture, *image, textures_.unsaved(old_id));
+      if (TextureStore::is_builtin(old_id)) continue;
+      bool unsaved = textures_.unsaved(old_id);
+      if (!unsaved) {
+        const std::filesystem::path file = textures_.file_for(old_id);
+        const std::filesystem::path relative =
+            std::filesystem::absolute(file, ec).lexically_relative(
+                std::filesystem::absolute(new_base, ec));
+        if (outside(relative)) {
+          l.texture = moved.new_painted_id(model_stem(), file.stem().string());
+          unsaved = true;
+        } else {
+          l.texture = relative.generic_string();
+        }
+      }
+      if (const Image* image = textures_.find(old_id)) moved.put(l.texture, *image, unsaved);
     }
     moved.save_unsaved();
     textures_ = std::move(moved);
   } else {
+    for (HighlightLayer& l : out.layers) {
+      if (TextureStore::is_builtin(l.texture) || textures_.unsaved(l.texture)) continue;
+      if (!outside(std::filesystem::path(l.texture).lexically_normal())) continue;
+      const Image* image = textures_.find(l.texture);
+      if (!image) continue;
+      const std::string id =
+          textures_.new_painted_id(model_stem(), std::filesystem::path(l.texture).stem().string());
+      textures_.put(id, *image, true);
+      l.texture = id;
+    }
     textures_.save_unsaved();
   }
-  std::filesystem::path model_file =
-      std::filesystem::absolute(model_->path, ec)
-          .lexically_relative(std::filesystem::absolute(new_base, ec));
-  if (model_file.empty()) model_file = std::filesystem::absolute(model_->path, ec);
   out.model_file = model_file.generic_string();
   out.model_sha256 = model_->sha256;
   out.camera = camera;

@@ -1,13 +1,22 @@
 #include "glint/geometry/sidecar.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <numbers>
+#include <optional>
+#include <set>
+#include <vector>
 
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include "glint/geometry/atomic_file.hpp"
 #include "glint/geometry/error.hpp"
+#include "glint/geometry/toon_ramp.hpp"
 
 namespace glint {
 
@@ -36,6 +45,14 @@ std::filesystem::path sidecar_path_for(const std::filesystem::path& model) {
 namespace {
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
+constexpr double kFloatMax = double(std::numeric_limits<float>::max());
+
+// A number for a message: whole numbers without a fraction, others to 15 digits.
+std::string shortest(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", x);
+  return text;
+}
 
 Json vec(const glm::vec3& v) {
   return Json::array({v.x, v.y, v.z});
@@ -110,9 +127,13 @@ class Field {
     return value_.size();
   }
 
-  std::string string() const {
+  std::string string(std::size_t max_bytes = kSidecarMaxString) const {
     if (!value_.is_string()) fail("expected a string");
-    return value_.get<std::string>();
+    const std::string& s = value_.get_ref<const std::string&>();
+    if (s.size() > max_bytes)
+      fail("string of " + std::to_string(s.size()) + " bytes; the limit is "
+           + std::to_string(max_bytes));
+    return s;
   }
   bool boolean() const {
     if (!value_.is_boolean()) fail("expected true or false");
@@ -123,8 +144,13 @@ class Field {
     const double x = value_.get<double>();
     if (!std::isfinite(x)) fail("expected a finite number");
     if (x < lo || x > hi)
-      fail("expected a number between " + std::to_string(lo) + " and " + std::to_string(hi));
+      fail("expected a number between " + shortest(lo) + " and " + shortest(hi));
     return x;
+  }
+  // A number Glint keeps as float: finite there too (1e300 would become inf, be saved as null,
+  // and the file could not be read again).
+  float real(double lo = -kFloatMax, double hi = kFloatMax) const {
+    return float(number(std::max(lo, -kFloatMax), std::min(hi, kFloatMax)));
   }
   std::uint32_t index() const {
     if (!value_.is_number_unsigned()
@@ -134,13 +160,27 @@ class Field {
     if (v > 0xfffffffeull) fail("number too large");
     return static_cast<std::uint32_t>(v);
   }
-  glm::vec3 vec3() const {
+  glm::vec3 vec3(double lo = -kFloatMax, double hi = kFloatMax) const {
     if (!value_.is_array() || value_.size() != 3) fail("expected 3 numbers");
-    return glm::vec3(float(at(0).number()), float(at(1).number()), float(at(2).number()));
+    return glm::vec3(at(0).real(lo, hi), at(1).real(lo, hi), at(2).real(lo, hi));
   }
-  std::pair<float, float> two(double lo = -INFINITY, double hi = INFINITY) const {
+  std::pair<float, float> two(double lo = -kFloatMax, double hi = kFloatMax) const {
     if (!value_.is_array() || value_.size() != 2) fail("expected 2 numbers");
-    return {float(at(0).number(lo, hi)), float(at(1).number(lo, hi))};
+    return {at(0).real(lo, hi), at(1).real(lo, hi)};
+  }
+  // A file the sidecar names: relative, '/'-separated, inside the sidecar's folder tree. A
+  // sidecar from someone else must not make Glint read or write anywhere else.
+  std::string relative_path() const {
+    const std::string s = string(kSidecarMaxPath);
+    if (s.empty()) fail("expected a file name");
+    if (s.find('\\') != std::string::npos) fail("use '/' between folders, not '\\'");
+    const std::filesystem::path p(s);
+    if (p.is_absolute() || p.has_root_name() || p.has_root_directory())
+      fail("'" + s + "' is an absolute path; files are named relative to the sidecar's folder");
+    for (const std::filesystem::path& part : p)
+      if (part == "..")
+        fail("'" + s + "' leaves the sidecar's folder; files must lie in it or below it");
+    return s;
   }
   std::string choice(std::initializer_list<const char*> allowed) const {
     const std::string s = string();
@@ -166,8 +206,10 @@ HighlightLayer read_layer(const Field& f) {
   l.method = f["method"].choice({"projected-texture", "halfway-vector"}) == "projected-texture"
                  ? HighlightMethod::ProjectedTexture
                  : HighlightMethod::HalfwayVector;
-  l.texture = f["texture"].string();
-  l.color = f["color"].vec3();
+  const Field texture = f["texture"];
+  l.texture = texture.string(kSidecarMaxPath);
+  if (l.texture.rfind("builtin:", 0) != 0) l.texture = texture.relative_path();
+  l.color = f["color"].vec3(0, 1);
   l.intensity = float(f["intensity"].number(0, 10));
   const std::string blend = f["blend"].choice({"normal", "add", "screen"});
   l.blend =
@@ -181,6 +223,9 @@ HighlightLayer read_layer(const Field& f) {
     l.region.kind = LayerRegion::Kind::Faces;
     const Field faces = region["faces"];
     const std::size_t n = faces.size("face indices");
+    if (n > kSidecarMaxRegionFaces)
+      faces.fail(std::to_string(n) + " faces; a region holds at most "
+                 + std::to_string(kSidecarMaxRegionFaces));
     l.region.faces.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t face = faces.at(i).index();
@@ -190,14 +235,14 @@ HighlightLayer read_layer(const Field& f) {
     }
   }
   const Field o = f["offsets"];
-  std::tie(l.offsets.translate_u, l.offsets.translate_v) = o["translate"].two();
-  l.offsets.rotation = float(o["rotation_degrees"].number() / kDegrees);
-  std::tie(l.offsets.scale_u, l.offsets.scale_v) = o["scale"].two(1e-6, 1e6);
+  std::tie(l.offsets.translate_u, l.offsets.translate_v) = o["translate"].two(-100, 100);
+  l.offsets.rotation = float(o["rotation_degrees"].number(-3600, 3600) / kDegrees);
+  std::tie(l.offsets.scale_u, l.offsets.scale_v) = o["scale"].two(1e-3, 1e3);
   const Field a = f["anjyo"];
-  std::tie(l.anjyo.translate_u, l.anjyo.translate_v) = a["translate"].two();
-  l.anjyo.rotation = float(a["rotation_degrees"].number() / kDegrees);
-  std::tie(l.anjyo.scale_u, l.anjyo.scale_v) = a["scale"].two();
-  std::tie(l.anjyo.split_u, l.anjyo.split_v) = a["split"].two();
+  std::tie(l.anjyo.translate_u, l.anjyo.translate_v) = a["translate"].two(-10, 10);
+  l.anjyo.rotation = float(a["rotation_degrees"].number(-3600, 3600) / kDegrees);
+  std::tie(l.anjyo.scale_u, l.anjyo.scale_v) = a["scale"].two(-10, 10);
+  std::tie(l.anjyo.split_u, l.anjyo.split_v) = a["split"].two(-10, 10);
   l.anjyo.square_sigma = float(a["square"]["sigma"].number(0, 1));
   l.anjyo.square_n = int(a["square"]["n"].number(1, 64));
   if (double(l.anjyo.square_n) != a["square"]["n"].number())
@@ -231,30 +276,89 @@ std::string sidecar_to_json(const HighlightDocument& d) {
   return j.dump(2) + "\n";
 }
 
-HighlightDocument sidecar_from_json(const std::string& text, const std::string& name) {
+namespace {
+
+// JSON leaves duplicate keys to the reader; nlohmann keeps the last. A sidecar with two values
+// for one key is ambiguous, so it is refused, with the key's pointer.
+class DuplicateKeys {
+ public:
+  bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+        keys_.resize(std::size_t(depth) + 1);
+        keys_[std::size_t(depth)].clear();
+        break;
+      case Json::parse_event_t::key: {
+        const std::string& key = parsed.get_ref<const std::string&>();
+        auto& level = keys_[std::size_t(depth) - 1];
+        if (!level.insert(key).second && !duplicate_) duplicate_ = key;
+        break;
+      }
+      default:
+        break;
+    }
+    return true;
+  }
+  const std::optional<std::string>& duplicate() const { return duplicate_; }
+
+ private:
+  std::vector<std::set<std::string>> keys_;
+  std::optional<std::string> duplicate_;
+};
+
+// "line L, column C" of a byte offset, as an editor counts.
+std::string line_and_column(const std::string& text, std::size_t byte) {
+  const std::size_t at = std::min(byte, text.size());
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < at; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+Json parse_json(const std::string& text, const std::string& name) {
+  DuplicateKeys duplicates;
   Json j;
   try {
-    j = Json::parse(text);
+    j = Json::parse(text, std::ref(duplicates));
   } catch (const Json::parse_error& e) {
-    // nlohmann's byte count is 1-based; report line and column like an editor does.
-    const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < at; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
     std::string why = e.what();
     const auto cut = why.find(": syntax error");
     why = cut == std::string::npos ? "" : why.substr(cut + 2);
     const auto last_read = why.find("; last read");
     if (last_read != std::string::npos) why.resize(last_read);
-    throw InputError(name, "line " + std::to_string(line) + ", column " + std::to_string(column),
+    // nlohmann's byte count is 1-based.
+    throw InputError(name, line_and_column(text, e.byte == 0 ? 0 : e.byte - 1),
                      "not valid JSON" + (why.empty() ? "" : " (" + why + ")"));
+  } catch (const Json::exception& e) {
+    // out_of_range: a number beyond double (1e400) and the like.
+    std::string why = e.what();
+    const auto bracket = why.find("] ");
+    if (bracket != std::string::npos) why = why.substr(bracket + 2);
+    throw InputError(name, "", "not readable JSON: " + why);
   }
+  if (duplicates.duplicate())
+    throw InputError(name, "",
+                     "the key \"" + *duplicates.duplicate()
+                         + "\" appears twice in one object; which one is meant?");
+  return j;
+}
+
+// A directional light's vector is stored unit; keeping a value that already is (to float
+// rounding) makes save → load → save byte-identical.
+Light directional_light(const glm::vec3& v) {
+  const float length2 = v.x * v.x + v.y * v.y + v.z * v.z;
+  if (std::abs(length2 - 1.f) <= 4 * std::numeric_limits<float>::epsilon())
+    return {Light::Kind::Directional, v};
+  return Light::directional(v);
+}
+
+HighlightDocument read_document(const Json& j, const std::string& name) {
   const Field root(j, "", name);
   if (!j.is_object()) root.fail("expected a JSON object");
   if (!root.has("format") || !root["format"].json().is_string()
@@ -266,18 +370,22 @@ HighlightDocument sidecar_from_json(const std::string& text, const std::string& 
     root["version"].fail("expected a whole number ≥ 1");
   if (version > kSidecarVersion)
     throw InputError(name, "/version",
-                     "written by a newer Glint (version " + std::to_string(int(version))
+                     "written by a newer Glint (version " + shortest(version)
                          + "); this one reads version " + std::to_string(kSidecarVersion)
                          + " only");
   HighlightDocument d;
-  d.model_file = root["model"]["file"].string();
+  d.model_file = root["model"]["file"].relative_path();
   d.model_sha256 = root["model"]["sha256"].string();
+  if (!d.model_sha256.empty()
+      && (d.model_sha256.size() != 64
+          || d.model_sha256.find_first_not_of("0123456789abcdef") != std::string::npos))
+    root["model"]["sha256"].fail("expected 64 lowercase hexadecimal digits (or \"\")");
   const std::string light = root["light"]["type"].choice({"directional", "point"});
   const glm::vec3 lv = root["light"]["vector"].vec3();
   if (light == "directional") {
-    if (!(lv.x * lv.x + lv.y * lv.y + lv.z * lv.z > 0.f))
+    if (!(glm::length(glm::dvec3(lv)) > 1e-12))
       root["light"]["vector"].fail("direction must not be zero");
-    d.light = Light::directional(lv);
+    d.light = directional_light(lv);
   } else {
     d.light = Light::point(lv);
   }
@@ -287,17 +395,52 @@ HighlightDocument sidecar_from_json(const std::string& text, const std::string& 
   d.camera.position = camera["position"].vec3();
   d.camera.focal_point = camera["focal_point"].vec3();
   d.camera.view_up = camera["view_up"].vec3();
+  const glm::dvec3 view = glm::dvec3(d.camera.focal_point) - glm::dvec3(d.camera.position);
+  const glm::dvec3 up = glm::dvec3(d.camera.view_up);
+  if (!(glm::length(view) > 0))
+    camera["focal_point"].fail("the camera's position and focal point are the same point");
+  if (!(glm::length(up) > 0)) camera["view_up"].fail("view up must not be zero");
+  if (!(glm::length(glm::cross(glm::normalize(view), glm::normalize(up))) > 1e-6))
+    camera["view_up"].fail("view up is parallel to the viewing direction");
   d.camera.parallel_scale = camera["parallel_scale"].number(1e-9, 1e9);
   d.camera.view_angle = camera["view_angle"].number(1, 170);
-  d.ramp = root["shading"]["ramp"].string();
-  d.base_color = root["shading"]["base_color"].vec3();
+  const Field ramp = root["shading"]["ramp"];
+  d.ramp = ramp.string();
+  const std::string ramp_name = d.ramp.rfind("builtin:", 0) == 0 ? d.ramp.substr(8) : d.ramp;
+  const auto& ramps = builtin_ramp_names();
+  if (std::find(ramps.begin(), ramps.end(), ramp_name) == ramps.end()) {
+    std::string all;
+    for (const std::string& r : ramps)
+      all += (all.empty() ? "builtin:" : ", builtin:") + r;
+    ramp.fail("unknown ramp '" + d.ramp + "' (known: " + all + ")");
+  }
+  d.base_color = root["shading"]["base_color"].vec3(0, 1);
   d.sigma = root["projector"]["sigma"].number(1e-6, 1 - 1e-6);
   d.projector_radius = root["projector"]["radius"].number(0, 1e9);
   const Field layers = root["layers"];
   const std::size_t n = layers.size("layers");
+  if (n > kSidecarMaxLayers)
+    layers.fail(std::to_string(n) + " layers; a document holds at most "
+                + std::to_string(kSidecarMaxLayers));
   for (std::size_t i = 0; i < n; ++i)
     d.layers.push_back(read_layer(layers.at(i)));
   return d;
+}
+
+}  // namespace
+
+HighlightDocument sidecar_from_json(const std::string& text, const std::string& name) {
+  if (text.size() > kSidecarMaxBytes)
+    throw InputError(name, "",
+                     "file is " + std::to_string(text.size()) + " bytes; the limit is "
+                         + std::to_string(kSidecarMaxBytes));
+  const Json j = parse_json(text, name);
+  try {
+    return read_document(j, name);
+  } catch (const Json::exception& e) {
+    // Every field is type-checked before it is read; this is a last guard, never a crash.
+    throw InputError(name, "", std::string("unexpected JSON: ") + e.what());
+  }
 }
 
 void save_sidecar(const HighlightDocument& document, const std::filesystem::path& file) {
@@ -311,7 +454,10 @@ HighlightDocument load_sidecar(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file, ec)) throw InputError(name, "", "no such file");
   const auto size = std::filesystem::file_size(file, ec);
   if (ec) throw InputError(name, "", "cannot read the file size: " + ec.message());
-  if (size > (std::uintmax_t{256} << 20)) throw InputError(name, "", "file is larger than 256 MiB");
+  if (size > kSidecarMaxBytes)
+    throw InputError(name, "",
+                     "file is " + std::to_string(size) + " bytes; the limit is "
+                         + std::to_string(kSidecarMaxBytes));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(name, "", "cannot be opened");
   std::string text(static_cast<std::size_t>(size), '\0');

@@ -4,6 +4,7 @@
 // Written atomically. Reading validates every field and throws InputError naming the file, the
 // JSON pointer of the bad field and the reason; a newer version is refused, not guessed at.
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
@@ -13,6 +14,13 @@ namespace glint {
 
 inline constexpr int kSidecarVersion = 1;
 inline constexpr const char* kSidecarFormat = "glint-highlights";
+
+// Limits a sidecar must stay within (docs/sidecar.md); beyond them it is refused.
+inline constexpr std::size_t kSidecarMaxBytes = std::size_t{64} << 20;
+inline constexpr std::size_t kSidecarMaxLayers = 64;
+inline constexpr std::size_t kSidecarMaxRegionFaces = std::size_t{1} << 22;
+inline constexpr std::size_t kSidecarMaxString = 256;  // names, ramp, hash
+inline constexpr std::size_t kSidecarMaxPath = 4096;   // model and texture files
 
 // `<model>.glint.json` beside the model.
 std::filesystem::path sidecar_path_for(const std::filesystem::path& model);
