@@ -65,6 +65,11 @@ MainWindow::MainWindow() {
   central_ = new QStackedWidget(this);
   viewport_ = new StudioViewport(document_, brush_, central_);
   compare_ = new CompareView(document_, brush_, viewport_->camera(), central_);
+  document_.set_shown_maxima([this](int layer) -> std::optional<SurfacePoint> {
+    const SolvedLayer* s = viewport_->scene().solved_layer(layer);
+    if (!s || !s->found) return std::nullopt;
+    return SurfacePoint{s->maximum.face, float(s->maximum.alpha), float(s->maximum.beta)};
+  });
   central_->addWidget(viewport_);
   central_->addWidget(compare_);
   setCentralWidget(central_);

@@ -29,7 +29,8 @@ set(glint_ui_test_functions
   commandLineHelpErrorsAndScreenshot
   compareViewMeasuresCoverage
   zoomAndReopenKeepTheModelInView
-  savedFilesStayBelowTheDocument)
+  savedFilesStayBelowTheDocument
+  sameDocumentLightAndCameraGiveTheSamePicture)
 foreach(fn IN LISTS glint_ui_test_functions)
   add_test(NAME Studio.${fn} COMMAND glint_ui_tests ${fn})
   set_tests_properties(Studio.${fn} PROPERTIES LABELS ui TIMEOUT 300

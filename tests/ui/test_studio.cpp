@@ -671,6 +671,51 @@ class StudioTest : public QObject {
     QCOMPARE(g.document().highlights().layers[0].texture, copied);
   }
 
+  // The same document, light and camera give the same picture whatever happened before: a
+  // layer picked onto the right sphere and widened to the whole model stays there through an
+  // orbit and back, through F, and through save and reopen.
+  void sameDocumentLightAndCameraGiveTheSamePicture() {
+    const std::filesystem::path folder = dir() / "history";
+    std::filesystem::create_directories(folder);
+    const std::filesystem::path model = write_two_spheres(folder);
+    Blob before;
+    {
+      StudioFixture f;
+      QVERIFY(f.open(model));
+      f.viewport().frame_all();
+      f.grab();
+      f.window().set_tool(ui::Tool::PickRegion);
+      const QPointF right = qt(f.viewport().to_screen({1.5f, 0.f, 0.6f}));
+      drag(&f.viewport(), right, right, Qt::LeftButton, Qt::NoModifier, 1);
+      f.window().set_tool(ui::Tool::Move);
+      f.document().edit_layer(0, "Whole Model", [](HighlightLayer& l) { l.region = {}; });
+      QVERIFY(f.document().highlights().layers[0].anchor.has_value());
+      f.mark_layer(0);
+      const QImage start = f.grab();
+      before = green_blob(start, f.viewport().pixel_ratio());
+      QVERIFY(before.pixels > 50);
+      QVERIFY(before.centroid.x() > qt(f.viewport().to_screen({0.f, 0.f, 0.f})).x());
+      const QPointF c(f.viewport().width() / 2.0, f.viewport().height() / 2.0);
+      drag(&f.viewport(), c, c + QPointF(30, 0), Qt::MiddleButton);
+      f.grab();
+      drag(&f.viewport(), c + QPointF(30, 0), c, Qt::MiddleButton);
+      QCOMPARE(changed_pixels(f.grab(), start, 0), std::size_t(0));
+      f.viewport().frame_all();
+      const QImage framed = f.grab();
+      f.viewport().frame_all();
+      QCOMPARE(changed_pixels(f.grab(), framed, 0), std::size_t(0));
+      QVERIFY(f.window().save());
+    }
+    StudioFixture g;
+    QVERIFY2(g.open(sidecar_path_for(model)), qPrintable(g.error_text.value_or("")));
+    const Blob after = green_blob(g.grab(), g.viewport().pixel_ratio());
+    QVERIFY(after.pixels > 50);
+    QVERIFY2(
+        distance(after.centroid, before.centroid) < 2.0,
+        qPrintable(
+            QString("centroid moved by %1 px").arg(distance(after.centroid, before.centroid))));
+  }
+
   void documentationScreenshots() {
     const QString out = qEnvironmentVariable("GLINT_DOC_SCREENSHOTS");
     if (out.isEmpty()) QSKIP("set GLINT_DOC_SCREENSHOTS to a folder to write the screenshots");

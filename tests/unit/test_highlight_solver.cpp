@@ -87,15 +87,21 @@ TEST(HighlightSolver, ANewLightSearchesAgainAndTheMaximumFollows) {
   EXPECT_LT(glm::length(s.frame.center - scene.expected_on({0, 0, 0})), 0.02f);
 }
 
-TEST(HighlightSolver, WholeModelLayerKeepsFollowingTheMaximumItStartedOn) {
-  // Over the whole model both spheres hold a maximum. A layer that sat on one sphere (its region
-  // was that component) and is widened to the whole model stays there, on either sphere, and
-  // keeps following it as the light moves, instead of jumping to the other one.
+SurfacePoint anchor_at(const IntensityMaximum& m) {
+  return {m.face, float(m.alpha), float(m.beta)};
+}
+
+TEST(HighlightSolver, AnchoredLayerKeepsFollowingTheMaximumItWasOn) {
+  // Over the whole model both spheres hold a maximum. A layer anchored where it sat on one
+  // sphere (its region was that component) and widened to the whole model stays there, on
+  // either sphere, and keeps following it as the light moves, instead of jumping to the other.
   for (const std::uint32_t start : {0u, 1u}) {
     Scene scene;
     scene.document.layers = {layer_on_component(start)};
-    const bool on_second = scene.solver.solve(scene.document, scene.viewer)[0].frame.center.x > 2.f;
+    const SolvedLayer first = scene.solver.solve(scene.document, scene.viewer)[0];
+    const bool on_second = first.frame.center.x > 2.f;
     scene.document.layers[0].region = {};
+    scene.document.layers[0].anchor = anchor_at(first.maximum);
     for (int step = 0; step <= 5; ++step) {
       const float a = 0.05f * static_cast<float>(step);
       scene.document.light = Light::directional(glm::normalize(glm::vec3(1 - a, 1, 1 + a)));
@@ -106,6 +112,39 @@ TEST(HighlightSolver, WholeModelLayerKeepsFollowingTheMaximumItStartedOn) {
       EXPECT_LT(glm::length(s.frame.center - scene.expected_on(centre)), 0.02f);
     }
   }
+}
+
+TEST(HighlightSolver, TheChoiceDependsOnTheDocumentLightAndViewerOnly) {
+  // Whatever was solved before (another region, other lights, other viewers), the same
+  // document, light and viewer give the same maximum as a fresh solver.
+  Scene fresh;
+  fresh.document.layers = {HighlightLayer{}};
+  const SolvedLayer expected = fresh.solver.solve(fresh.document, fresh.viewer)[0];
+  ASSERT_TRUE(expected.found);
+  for (const std::uint32_t start : {0u, 1u}) {
+    Scene scene;
+    scene.document.layers = {layer_on_component(start)};
+    scene.solver.solve(scene.document, scene.viewer);
+    scene.document.layers[0].region = {};
+    scene.solver.solve(scene.document, Viewer::orthographic({0.3f, 0.1f, 1.f}));
+    const Light light = scene.document.light;
+    scene.document.light = Light::directional({-1.f, 0.5f, 1.f});
+    scene.solver.solve(scene.document, scene.viewer);
+    scene.document.light = light;
+    const SolvedLayer again = scene.solver.solve(scene.document, scene.viewer)[0];
+    ASSERT_TRUE(again.found);
+    EXPECT_EQ(again.maximum.face, expected.maximum.face) << "start " << start;
+    EXPECT_EQ(again.frame.center, expected.frame.center) << "start " << start;
+  }
+}
+
+TEST(HighlightSolver, AnAnchorOffTheMeshIsIgnored) {
+  Scene scene;
+  scene.document.layers = {HighlightLayer{}};
+  const SolvedLayer plain = scene.solver.solve(scene.document, scene.viewer)[0];
+  scene.document.layers[0].anchor = SurfacePoint{std::uint32_t(1) << 30, 0.2f, 0.2f};
+  const SolvedLayer anchored = scene.solver.solve(scene.document, scene.viewer)[0];
+  EXPECT_EQ(anchored.maximum.face, plain.maximum.face);
 }
 
 TEST(HighlightSolver, PaintedFacesAwayFromTheHighlightFindNothing) {

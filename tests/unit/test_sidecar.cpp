@@ -32,6 +32,7 @@ HighlightDocument sample() {
   a.texture = "textures/my star.png";
   a.region.kind = LayerRegion::Kind::Faces;
   a.region.faces = {3, 8, 20};
+  a.anchor = SurfacePoint{8, 0.25f, 0.5f};
   a.offsets.translate_u = 0.25f;
   a.offsets.rotation = 0.5f;
   a.offsets.scale_v = 1.5f;

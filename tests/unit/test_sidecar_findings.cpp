@@ -180,6 +180,7 @@ TEST(SidecarSchema, WrittenFilesValidateAndRefusedOnesDoNot) {
   painted.region.component = 2;
   painted.offsets.scale_u = 2.5f;
   painted.blend = BlendMode::Add;
+  painted.anchor = SurfacePoint{12, 0.3f, 0.25f};
   documents[1].layers = {band, painted};
   documents[2].layers.clear();
   documents[2].model_file = "models/cm/elk.obj";

@@ -57,6 +57,18 @@ void StudioDocument::edit(const QString& name,
   HighlightDocument after = highlights_;
   change(after);
   if (after == highlights_) return;
+  if (shown_ && after.layers.size() == highlights_.layers.size()) {
+    for (std::size_t i = 0; i < after.layers.size(); ++i) {
+      HighlightLayer& l = after.layers[i];
+      const HighlightLayer& before = highlights_.layers[i];
+      // A region or anchor the edit sets itself is the artist's choice; layers added, removed or
+      // reordered are matched by position only, so they are left alone.
+      if (l.anchor || before.anchor || l.method != HighlightMethod::ProjectedTexture
+          || !(l.region == before.region))
+        continue;
+      l.anchor = shown_(int(i));
+    }
+  }
   int layer_after = current_layer_;
   if (layer_after >= int(after.layers.size())) layer_after = int(after.layers.size()) - 1;
   undo_.push(new HighlightEditCommand(*this, name, highlights_, current_layer_, std::move(after),
@@ -67,6 +79,10 @@ void StudioDocument::edit_layer(int index, const QString& name,
                                 const std::function<void(HighlightLayer&)>& change) {
   if (!layer(index)) return;
   edit(name, [&](HighlightDocument& d) { change(d.layers[std::size_t(index)]); });
+}
+
+void StudioDocument::set_shown_maxima(std::function<std::optional<SurfacePoint>(int)> shown) {
+  shown_ = std::move(shown);
 }
 
 void StudioDocument::begin_interaction() {

@@ -65,6 +65,10 @@ class StudioDocument : public QObject {
   void edit(const QString& name, const std::function<void(HighlightDocument&)>& change);
   void edit_layer(int index, const QString& name,
                   const std::function<void(HighlightLayer&)>& change);
+  // Where each layer's highlight is now (the main view's solve), for anchoring: an edit anchors
+  // every unanchored projected layer to the maximum it shows, in the same undo step, so that it
+  // keeps showing it whatever the edit changes (the choice is document state, not history).
+  void set_shown_maxima(std::function<std::optional<SurfacePoint>(int layer)> shown);
   void begin_interaction();
   void end_interaction();
   bool interacting() const { return interaction_ != 0; }
@@ -100,6 +104,7 @@ class StudioDocument : public QObject {
   std::filesystem::path sidecar_;
   TextureStore textures_;
   QUndoStack undo_;
+  std::function<std::optional<SurfacePoint>(int layer)> shown_;
   int current_layer_ = -1;
   std::uint64_t interaction_ = 0;
   std::uint64_t next_interaction_ = 1;

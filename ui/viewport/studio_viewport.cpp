@@ -428,6 +428,7 @@ void StudioViewport::pick_region_at(const QPointF& p) {
     l.region = LayerRegion{};
     l.region.kind = LayerRegion::Kind::Component;
     l.region.component = component;
+    l.anchor = SurfacePoint{hit->face, hit->alpha, hit->beta};  // the maximum nearest the click
   });
   Q_EMIT status_message(tr("Region: part %1 of %2")
                             .arg(component + 1)
@@ -457,6 +458,7 @@ void StudioViewport::paint_region_at(const QPointF& p, bool erase) {
           l.region.kind = LayerRegion::Kind::Faces;
           l.region.faces = std::move(out);
         }
+        if (!erase) l.anchor = SurfacePoint{hit->face, hit->alpha, hit->beta};
       });
 }
 

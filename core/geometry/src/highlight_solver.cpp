@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <tuple>
 
 #include <glm/geometric.hpp>
 
@@ -16,8 +17,35 @@ HighlightSolver::HighlightSolver(const Surface& surface, const CurvatureField& c
       diagonal_(bounding_box(surface.mesh()).diagonal()) {}
 
 void HighlightSolver::reset() {
-  previous_.clear();
   searched_for_.reset();
+}
+
+std::optional<glm::dvec3> HighlightSolver::position_of(const SurfacePoint& p) const {
+  const TriangleMesh& m = surface_.mesh();
+  if (p.face >= m.face_count()) return std::nullopt;
+  const glm::uvec3 t = m.triangles[p.face];
+  const glm::dvec3 p0 = m.positions[t.x], p1 = m.positions[t.y], p2 = m.positions[t.z];
+  return p0 + double(p.alpha) * (p1 - p0) + double(p.beta) * (p2 - p0);
+}
+
+std::size_t HighlightSolver::choose(const std::vector<IntensityMaximum>& candidates,
+                                    const std::vector<ProjectorFrame>& frames,
+                                    const std::optional<SurfacePoint>& anchor) const {
+  const std::optional<glm::dvec3> anchored = anchor ? position_of(*anchor) : std::nullopt;
+  const bool has_target = anchored.has_value();
+  const glm::dvec3 target = anchored.value_or(glm::dvec3(0.0));
+  // A strict order on the candidates, so that the choice never depends on their order: the
+  // nearest to the anchor (or the broadest footprint), then the smaller residual, then the
+  // lower face.
+  auto key = [&](std::size_t k) {
+    const double primary = has_target ? glm::length(candidates[k].position - target)
+                                      : -double(std::min(frames[k].size.x, frames[k].size.y));
+    return std::tuple(primary, candidates[k].residual, candidates[k].face);
+  };
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < candidates.size(); ++k)
+    if (key(k) < key(best)) best = k;
+  return best;
 }
 
 double HighlightSolver::projector_radius(const HighlightDocument& d) const {
@@ -62,7 +90,11 @@ const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& 
   const bool same_search = searched_for_ && *searched_for_ == illumination
                            && regions == searched_regions_ && methods == searched_methods_
                            && searched_sigma_ == document.sigma && searched_radius_ == radius;
-  previous_.resize(n);
+  const bool same_anchors = anchors_.size() == n && [&] {
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(anchors_[i] == document.layers[i].anchor)) return false;
+    return true;
+  }();
   if (!same_search) {
     const auto start = std::chrono::steady_clock::now();
     maxima_.assign(n, {});
@@ -82,34 +114,27 @@ const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& 
     searched_methods_ = methods;
     searched_sigma_ = document.sigma;
     searched_radius_ = radius;
-    // Frames for the chosen maxima; kept until the next search.
-    solved_.assign(n, {});
+    frames_.assign(n, {});
     ProjectorOptions options;
     options.sigma = document.sigma;
     options.radius = radius;
+    for (std::size_t i = 0; i < n; ++i)
+      for (const IntensityMaximum& m : maxima_[i])
+        frames_[i].push_back(builder_.build(m, options));
+  }
+  if (!same_search || !same_anchors) {
+    // The chosen maxima; kept until the next search or anchor change.
+    solved_.assign(n, {});
     for (std::size_t i = 0; i < n; ++i) {
-      const std::vector<IntensityMaximum>& candidates = maxima_[i];
-      if (candidates.empty()) continue;
-      std::vector<ProjectorFrame> frames;
-      frames.reserve(candidates.size());
-      for (const IntensityMaximum& m : candidates)
-        frames.push_back(builder_.build(m, options));
-      std::size_t best = 0;
-      for (std::size_t k = 1; k < candidates.size(); ++k) {
-        if (previous_[i]) {
-          const float dk = glm::length(glm::vec3(candidates[k].position) - *previous_[i]);
-          const float db = glm::length(glm::vec3(candidates[best].position) - *previous_[i]);
-          if (dk < db) best = k;
-        } else if (std::min(frames[k].size.x, frames[k].size.y)
-                   > std::min(frames[best].size.x, frames[best].size.y)) {
-          best = k;
-        }
-      }
+      if (maxima_[i].empty()) continue;
+      const std::size_t best = choose(maxima_[i], frames_[i], document.layers[i].anchor);
       solved_[i].found = true;
-      solved_[i].maximum = candidates[best];
-      solved_[i].automatic = frames[best];
-      previous_[i] = glm::vec3(candidates[best].position);
+      solved_[i].maximum = maxima_[i][best];
+      solved_[i].automatic = frames_[i][best];
     }
+    anchors_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      anchors_[i] = document.layers[i].anchor;
   }
   solved_.resize(n);
   for (std::size_t i = 0; i < n; ++i)

@@ -86,6 +86,11 @@ Json layer_json(const HighlightLayer& l) {
       break;
   }
   j["region"] = region;
+  if (l.anchor)
+    j["anchor"] = {{"face", l.anchor->face},
+                   {"barycentric", pair(l.anchor->alpha, l.anchor->beta)}};
+  else
+    j["anchor"] = nullptr;
   j["offsets"] = {{"translate", pair(l.offsets.translate_u, l.offsets.translate_v)},
                   {"rotation_degrees", l.offsets.rotation * kDegrees},
                   {"scale", pair(l.offsets.scale_u, l.offsets.scale_v)}};
@@ -233,6 +238,16 @@ HighlightLayer read_layer(const Field& f) {
         faces.at(i).fail("face indices must increase");
       l.region.faces.push_back(face);
     }
+  }
+  // Optional (files written before it existed have none).
+  if (f.has("anchor") && !f["anchor"].json().is_null()) {
+    const Field anchor = f["anchor"];
+    SurfacePoint p;
+    p.face = anchor["face"].index();
+    std::tie(p.alpha, p.beta) = anchor["barycentric"].two(0, 1);
+    if (double(p.alpha) + double(p.beta) > 1 + 1e-6)
+      anchor["barycentric"].fail("barycentric coordinates must not add up to more than 1");
+    l.anchor = p;
   }
   const Field o = f["offsets"];
   std::tie(l.offsets.translate_u, l.offsets.translate_v) = o["translate"].two(-100, 100);

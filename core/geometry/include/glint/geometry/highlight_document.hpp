@@ -33,6 +33,14 @@ struct LayerRegion {
   bool operator==(const LayerRegion&) const = default;
 };
 
+// A point on the surface: a triangle and barycentrics relative to its first corner.
+struct SurfacePoint {
+  std::uint32_t face = 0;
+  float alpha = 0.f, beta = 0.f;
+
+  bool operator==(const SurfacePoint&) const = default;
+};
+
 struct HighlightLayer {
   std::string name = "Highlight";
   bool visible = true;
@@ -43,6 +51,10 @@ struct HighlightLayer {
   float intensity = 1.f;
   BlendMode blend = BlendMode::Normal;
   LayerRegion region;
+  // Projected texture: which maximum in the region the layer follows. With an anchor, the one
+  // nearest it; without, the broadest footprint. Stored, so that the choice depends on the
+  // document, the light and the camera alone, never on what happened before.
+  std::optional<SurfacePoint> anchor;
   ProjectorOffsets offsets;  // projected texture: relative to the automatic frame
   AnjyoParams anjyo;         // halfway vector
   float threshold = 0.93f;   // halfway vector: lit where N·H' > threshold

@@ -1,9 +1,10 @@
 #pragma once
 // Where each highlight layer sits in the current frame: the maximal-intensity points inside the
-// layer's region, the one nearest the layer's previous point (temporal coherence; the broadest
-// footprint when there is none yet), its automatic projector frame, and the frame with the
-// artist's offsets applied. The search runs again only when the light, the viewer or the regions
-// change: dragging a highlight changes offsets alone and costs no search.
+// layer's region, the one the layer follows (nearest its stored anchor; without one, the broadest
+// footprint; ties broken by residual, then face), its automatic projector frame, and the frame
+// with the artist's offsets applied. The choice is a function of the document, the light and the
+// viewer only: no state from earlier calls. The search runs again only when the light, the viewer
+// or the regions change: dragging a highlight changes offsets alone and costs no search.
 
 #include <optional>
 #include <vector>
@@ -35,7 +36,7 @@ class HighlightSolver {
   // One entry per document layer (halfway-vector layers need no search and are not found).
   const std::vector<SolvedLayer>& solve(const HighlightDocument& document, const Viewer& viewer);
   const SolveStats& stats() const { return stats_; }
-  // Forgets every layer's previous point (a new document, or layers reordered).
+  // Drops the cached search (a result is the same with or without it).
   void reset();
 
   // The projector radius the document asks for, resolved against the model's size.
@@ -43,6 +44,10 @@ class HighlightSolver {
 
  private:
   const Array<std::uint8_t>* mask_for(std::size_t layer, const LayerRegion& region);
+  std::optional<glm::dvec3> position_of(const SurfacePoint& point) const;  // none: not on the mesh
+  std::size_t choose(const std::vector<IntensityMaximum>& candidates,
+                     const std::vector<ProjectorFrame>& frames,
+                     const std::optional<SurfacePoint>& anchor) const;
 
   const Surface& surface_;
   const CurvatureField& curvature_;
@@ -50,7 +55,7 @@ class HighlightSolver {
   ProjectorBuilder builder_;
   double diagonal_;
   std::vector<SolvedLayer> solved_;
-  std::vector<std::optional<glm::vec3>> previous_;
+  std::vector<std::optional<SurfacePoint>> anchors_;  // what the current choice was made for
   std::vector<LayerRegion> mask_regions_;
   std::vector<Array<std::uint8_t>> masks_;
   // What the last search depended on.
@@ -59,6 +64,7 @@ class HighlightSolver {
   std::vector<HighlightMethod> searched_methods_;
   double searched_sigma_ = 0, searched_radius_ = 0;
   std::vector<std::vector<IntensityMaximum>> maxima_;  // per layer, from the last search
+  std::vector<std::vector<ProjectorFrame>> frames_;    // their automatic frames
   SolveStats stats_;
 };
 
