@@ -14,7 +14,8 @@ int run_info(const Tokens& tokens, std::ostream& out) {
   LoadedMesh loaded = load_mesh(args.positional()[0]);
   const LoadReport load = loaded.report;
   const Surface surface(std::move(loaded.mesh));
-  const MeshReport r = describe_mesh(surface.mesh(), surface.topology(), load);
+  const MeshReport r =
+      describe_mesh(surface.mesh(), surface.topology(), load, surface.orientation());
   Json j;
   j["file"] = args.positional()[0];
   j["format"] = to_string(load.format);

@@ -20,6 +20,7 @@ add_executable(glint_unit_tests
   test_parsers_match_openmesh.cpp
   test_mesh_io.cpp
   test_normals.cpp
+  test_orientation.cpp
   test_projector.cpp
   test_sidecar.cpp
   test_sidecar_findings.cpp

@@ -54,16 +54,27 @@ TEST(Curvature, SignedSphereIsConvexAndInsideOutIsConcave) {
   signed_angles.signed_angles = true;
   for (const PrincipalCurvature& p : s.curvature(signed_angles).principal)
     ASSERT_GT(p.kmin, 0.9f);
-  // Reversing every triangle turns the normals inwards: the same sphere is now concave.
+  // Reversing every triangle turns the normals inwards: the same sphere, seen from inside, is
+  // concave. (A closed inside-out mesh is turned outward by Surface; a cap is cut away to keep
+  // it open, and vertices near the cut are not checked.)
   TriangleMesh flipped = s.mesh();
-  for (glm::uvec3& t : flipped.triangles)
+  Array<glm::uvec3> kept;
+  for (glm::uvec3 t : flipped.triangles) {
+    if (flipped.positions[t.x].z > 0.9f) continue;
     std::swap(t.y, t.z);
+    kept.push_back(t);
+  }
+  flipped.triangles = std::move(kept);
   const Surface inside_out(std::move(flipped));
-  for (const PrincipalCurvature& p : inside_out.curvature(signed_angles).principal)
-    ASSERT_LT(p.kmax, -0.9f);
-  // Unsigned angles cannot tell the two apart.
-  for (const PrincipalCurvature& p : inside_out.curvature({}).principal)
-    ASSERT_GT(p.kmin, 0.9f);
+  EXPECT_EQ(inside_out.orientation().patches_turned_outward, 0u);
+  const auto& principal = inside_out.curvature(signed_angles).principal;
+  const auto& unsigned_principal = inside_out.curvature({}).principal;
+  for (std::size_t v = 0; v < principal.size(); ++v) {
+    if (inside_out.mesh().positions[v].z > 0.5f) continue;
+    ASSERT_LT(principal[v].kmax, -0.9f);
+    // Unsigned angles cannot tell the two apart.
+    ASSERT_GT(unsigned_principal[v].kmin, 0.9f);
+  }
 }
 
 struct TorusErrors {

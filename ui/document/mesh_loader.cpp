@@ -63,9 +63,10 @@ std::unique_ptr<LoadedModel> MeshLoader::load(
   model->report = std::move(mesh.report);
   model->bounds = bounding_box(mesh.mesh);
   model->sha256 = sha256_of_file(model_file);
-  model->surface = std::make_unique<Surface>(std::move(mesh.mesh));
   report("Building the topology", 0.3);
-  model->surface->topology();
+  model->surface = std::make_unique<Surface>(std::move(mesh.mesh));  // topology and orientation
+  for (std::string& line : describe(model->surface->orientation()))
+    model->report.warnings.push_back(std::move(line));
   model->surface->vertex_normals();
   model->load_ms = ms_since(start);
 

@@ -31,7 +31,7 @@ double mean_edge_length(const TriangleMesh& mesh, const MeshTopology& topology) 
 }
 
 MeshReport describe_mesh(const TriangleMesh& mesh, const MeshTopology& topology,
-                         const LoadReport& load) {
+                         const LoadReport& load, const OrientationReport& orientation) {
   MeshReport r;
   r.vertices = mesh.vertex_count();
   r.faces = mesh.face_count();
@@ -44,6 +44,8 @@ MeshReport describe_mesh(const TriangleMesh& mesh, const MeshTopology& topology,
   r.bbox = bounding_box(mesh);
   r.mean_edge_length = mean_edge_length(mesh, topology);
   r.warnings = load.warnings;
+  for (std::string& line : describe(orientation))
+    r.warnings.push_back(std::move(line));
   if (load.polygons_triangulated > 0)
     r.warnings.push_back(std::to_string(load.polygons_triangulated)
                          + " polygons with more than three corners were triangulated");

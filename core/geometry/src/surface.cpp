@@ -9,11 +9,12 @@
 
 namespace glint {
 
-Surface::Surface(TriangleMesh mesh) : mesh_(std::move(mesh)) {}
+// Orientation comes first: normals, curvature and everything after depend on it.
+Surface::Surface(TriangleMesh mesh) : mesh_(std::move(mesh)), topology_(build_topology(mesh_)) {
+  orientation_ = orient_outward(mesh_, *topology_);
+}
 
 const MeshTopology& Surface::topology() const {
-  std::lock_guard lock(mutex_);
-  if (!topology_) topology_ = build_topology(mesh_);
   return *topology_;
 }
 

@@ -8,6 +8,7 @@
 
 #include "glint/geometry/mesh_io.hpp"
 #include "glint/geometry/mesh_topology.hpp"
+#include "glint/geometry/orientation.hpp"
 
 namespace glint {
 
@@ -35,6 +36,6 @@ struct MeshReport {
 };
 
 MeshReport describe_mesh(const TriangleMesh& mesh, const MeshTopology& topology,
-                         const LoadReport& load);
+                         const LoadReport& load, const OrientationReport& orientation = {});
 
 }  // namespace glint

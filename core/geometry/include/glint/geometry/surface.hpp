@@ -3,6 +3,9 @@
 // (geometry-central's require…() idea): topology once per mesh; normals, curvature and the face
 // clusters' bounds once per pose. set_positions() starts a new pose and drops the pose caches.
 //
+// The constructor orients the mesh first (orientation.hpp: faces agree with their neighbours,
+// closed parts face outward); orientation() says what it turned.
+//
 // Const accessors may be called from several threads; the first caller computes under a lock.
 // References stay valid until the next set_positions().
 
@@ -15,6 +18,7 @@
 #include "glint/geometry/curvature.hpp"
 #include "glint/geometry/face_clusters.hpp"
 #include "glint/geometry/mesh_topology.hpp"
+#include "glint/geometry/orientation.hpp"
 #include "glint/geometry/triangle_mesh.hpp"
 
 namespace glint {
@@ -26,6 +30,7 @@ class Surface {
   Surface& operator=(const Surface&) = delete;
 
   const TriangleMesh& mesh() const { return mesh_; }
+  const OrientationReport& orientation() const { return orientation_; }
   const MeshTopology& topology() const;
   double mean_edge_length() const;
   const Array<glm::vec3>& face_normals() const;
@@ -43,6 +48,7 @@ class Surface {
   TriangleMesh mesh_;
   mutable std::recursive_mutex mutex_;
   mutable std::optional<MeshTopology> topology_;
+  OrientationReport orientation_;
   mutable std::optional<double> mean_edge_length_;
   mutable std::optional<Array<glm::vec3>> face_normals_;
   mutable std::optional<Array<glm::vec3>> vertex_normals_;
