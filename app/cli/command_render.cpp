@@ -179,9 +179,11 @@ int run_render(const Tokens& tokens, std::ostream& out) {
     style.enabled = silhouettes == "on";
     style.width = float(std::max(1, height / 360)) * 1.5f;
     scene.set_silhouettes(style);
-    apply_camera(scene.renderer(), view.camera, box);
+    // In the window, with its viewport, before framing: framing fits the viewport's aspect (a
+    // portrait image would otherwise cut the model's sides).
     if (compare) scene.renderer()->SetViewport(0.5 * double(i), 0.0, 0.5 * double(i + 1), 1.0);
     window.add_renderer(scene.renderer());
+    apply_camera(scene.renderer(), view.camera, box);
   }
   if (compare) right.renderer()->SetActiveCamera(left.camera());  // linked cameras
 

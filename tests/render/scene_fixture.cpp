@@ -6,8 +6,8 @@ RenderedScene::RenderedScene(const Surface& surface, const CurvatureField& curva
                              const CameraSetup& camera)
     : width(w), height(h), window(w, h, "the render tests") {
   scene.set_surface(surface, curvature);
-  apply_camera(scene.renderer(), camera, bounding_box(surface.mesh()));
   window.add_renderer(scene.renderer());
+  apply_camera(scene.renderer(), camera, bounding_box(surface.mesh()));
 }
 
 Image RenderedScene::render_mask() {

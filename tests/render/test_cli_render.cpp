@@ -3,9 +3,11 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -66,6 +68,47 @@ TEST(CliRender, EveryMethodWritesTheImageAndItsMask) {
       EXPECT_TRUE(j["layers"].empty());
     } else {
       EXPECT_GT(covered_pixels(m), 20u);
+    }
+  }
+}
+
+// The model's pixels: anything that is not the background colour.
+struct Extent {
+  int min_x = 1 << 30, max_x = -1, min_y = 1 << 30, max_y = -1;
+};
+
+Extent model_extent(const Image& image) {
+  const std::uint8_t* bg = image.pixel(0, 0);
+  Extent e;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) < 12) continue;
+      e.min_x = std::min(e.min_x, x), e.max_x = std::max(e.max_x, x);
+      e.min_y = std::min(e.min_y, y), e.max_y = std::max(e.max_y, y);
+    }
+  return e;
+}
+
+TEST(CliRender, PortraitAndLandscapeImagesFrameTheWholeModel) {
+  for (const auto& [w, h] : {std::pair{300, 1200}, std::pair{1200, 300}, std::pair{400, 400}}) {
+    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    const std::string out = test_output_path("cli-frame-" + std::to_string(w) + ".png");
+    // --view frames the model (an --eye is the user's own camera and is not framed).
+    for (const char* view : {" --view 0,0,1 ", " --view 1,0.2,0.3 "}) {
+      SCOPED_TRACE(view);
+      const CliRun r =
+          run("render " + model_path("cgal/bear.off").string() + " --light 0.4,0.6,1" + view
+              + "--size " + std::to_string(w) + "," + std::to_string(h) + " --out " + out);
+      ASSERT_EQ(r.status, 0) << r.err;
+      const Image image = read_png(out);
+      const Extent e = model_extent(image);
+      ASSERT_GE(e.max_x, 0) << "no model drawn";
+      // Clear of every border: nothing of the bear is cut away.
+      EXPECT_GT(e.min_x, 0);
+      EXPECT_LT(e.max_x, w - 1);
+      EXPECT_GT(e.min_y, 0);
+      EXPECT_LT(e.max_y, h - 1);
     }
   }
 }
