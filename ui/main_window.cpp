@@ -481,7 +481,12 @@ bool MainWindow::save_as(const std::filesystem::path& sidecar) {
   return false;
 }
 
-void MainWindow::add_recent(const QString& file) {
+void MainWindow::add_recent(const QString& given) {
+  // Canonical and absolute: a relative path would mean another file from another folder.
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(
+      std::filesystem::absolute(std::filesystem::path(given.toStdString()), ec), ec);
+  const QString file = ec ? given : QString::fromStdString(canonical.string());
   QSettings settings;
   QStringList recent = settings.value("recent").toStringList();
   recent.removeAll(file);
@@ -519,7 +524,27 @@ void MainWindow::update_title() {
   setWindowModified(document_.modified());
 }
 
+void MainWindow::update_unlit_layers() {
+  if (!document_.has_model()) return;
+  const auto& layers = document_.highlights().layers;
+  std::vector<bool> unlit(layers.size(), false);
+  QString first;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    if (layers[i].method != HighlightMethod::ProjectedTexture || !layers[i].visible) continue;
+    const SolvedLayer* s = viewport_->scene().solved_layer(int(i));
+    unlit[i] = !s || !s->found;
+    if (unlit[i] && first.isEmpty()) first = QString::fromStdString(layers[i].name);
+  }
+  const bool changed = unlit != unlit_layers_;
+  unlit_layers_ = unlit;
+  layers_->set_unlit(std::move(unlit));
+  if (changed && !first.isEmpty())
+    statusBar()->showMessage(
+        tr("Layer \"%1\" has no lit point in its region for this light and view").arg(first), 6000);
+}
+
 void MainWindow::update_stats(double frame_ms) {
+  if (sender() == viewport_) update_unlit_layers();
   const FrameStats& s =
       (central_->currentIndex() == 0 ? viewport_ : compare_->projected())->scene().stats();
   // Frames per second over the last second while frames keep coming (a drag, an orbit); a

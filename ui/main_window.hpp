@@ -6,6 +6,7 @@
 #include <deque>
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include <QElapsedTimer>
 #include <QMainWindow>
@@ -86,6 +87,7 @@ class MainWindow : public QMainWindow {
   void refresh_recent();
   void update_title();
   void update_stats(double frame_ms);
+  void update_unlit_layers();
   void show_controls();
   void show_about();
 
@@ -114,6 +116,7 @@ class MainWindow : public QMainWindow {
   QString last_error_;
   QElapsedTimer frame_clock_;
   std::deque<qint64> recent_frames_;  // milliseconds on frame_clock_
+  std::vector<bool> unlit_layers_;    // layers with no lit maximum, as last shown
 };
 
 }  // namespace glint::ui

@@ -30,7 +30,9 @@ set(glint_ui_test_functions
   compareViewMeasuresCoverage
   zoomAndReopenKeepTheModelInView
   savedFilesStayBelowTheDocument
-  sameDocumentLightAndCameraGiveTheSamePicture)
+  sameDocumentLightAndCameraGiveTheSamePicture
+  layerWithNoLitPointSaysSo
+  recentFilesAreCanonicalAbsolutePaths)
 foreach(fn IN LISTS glint_ui_test_functions)
   add_test(NAME Studio.${fn} COMMAND glint_ui_tests ${fn})
   set_tests_properties(Studio.${fn} PROPERTIES LABELS ui TIMEOUT 300

@@ -6,13 +6,16 @@
 #include <fstream>
 
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QMimeData>
 #include <QProcess>
+#include <QSettings>
 #include <QStackedWidget>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
@@ -714,6 +717,62 @@ class StudioTest : public QObject {
         distance(after.centroid, before.centroid) < 2.0,
         qPrintable(
             QString("centroid moved by %1 px").arg(distance(after.centroid, before.centroid))));
+  }
+
+  // A layer whose region holds no lit point says so in the layer list and the status bar, and
+  // stays selectable; it recovers when the light reaches its region.
+  void layerWithNoLitPointSaysSo() {
+    StudioFixture f;
+    QVERIFY(f.open(write_two_spheres(dir()), dir() / "unlit.glint.json"));
+    const TriangleMesh& mesh = f.document().surface().mesh();
+    std::vector<std::uint32_t> back;
+    for (std::uint32_t t = 0; t < mesh.face_count(); ++t)
+      if (mesh.positions[mesh.triangles[t].x].z < -0.5f) back.push_back(t);
+    f.document().edit_layer(0, "Back Region", [&](HighlightLayer& l) {
+      l.region.kind = LayerRegion::Kind::Faces;
+      l.region.faces = back;
+    });
+    f.grab();
+    QApplication::processEvents();
+    ui::LayersPanel* layers = f.window().layers_panel();
+    QVERIFY(layers->unlit(0));
+    QVERIFY2(layers->list()->item(0)->text().contains("no lit point"),
+             qPrintable(layers->list()->item(0)->text()));
+    QVERIFY2(f.window().statusBar()->currentMessage().contains("no lit point"),
+             qPrintable(f.window().statusBar()->currentMessage()));
+    f.document().set_current_layer(0);
+    QCOMPARE(layers->list()->currentRow(), 0);
+    // Light from behind: the back region is lit and seen from a camera behind too.
+    f.document().edit("Light Behind", [](HighlightDocument& d) {
+      d.light = Light::directional({0.f, 0.2f, -1.f});
+    });
+    f.viewport().standard_view(StandardView::Back);
+    f.grab();
+    QApplication::processEvents();
+    QVERIFY(!layers->unlit(0));
+    QVERIFY(!layers->list()->item(0)->text().contains("no lit point"));
+  }
+
+  // Recent files hold canonical absolute paths, whatever the path the file was opened by.
+  void recentFilesAreCanonicalAbsolutePaths() {
+    const std::filesystem::path folder =
+        QStandardPaths::writableLocation(QStandardPaths::AppDataLocation).toStdString();
+    std::filesystem::create_directories(folder / "models");
+    std::filesystem::copy_file(kBear, folder / "models" / "recent-bear.off",
+                               std::filesystem::copy_options::overwrite_existing);
+    const QString before = QDir::currentPath();
+    QDir::setCurrent(QString::fromStdString((folder / "models").string()));
+    {
+      StudioFixture f;
+      QVERIFY(f.open("../models/./recent-bear.off"));
+    }
+    QDir::setCurrent(before);
+    const QStringList recent = QSettings().value("recent").toStringList();
+    QVERIFY(!recent.isEmpty());
+    const std::filesystem::path expected =
+        std::filesystem::canonical(folder / "models" / "recent-bear.off");
+    QCOMPARE(recent.front(), QString::fromStdString(expected.string()));
+    std::filesystem::remove_all(folder / "models");
   }
 
   void documentationScreenshots() {

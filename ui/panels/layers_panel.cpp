@@ -71,11 +71,16 @@ void LayersPanel::refresh() {
   for (int i = 0; i < int(layers.size()); ++i) {
     const HighlightLayer& l = layers[std::size_t(i)];
     QListWidgetItem* item = list_->item(i);
-    item->setText(QString::fromStdString(l.name));
+    const bool no_point = unlit(i);
+    item->setText(QString::fromStdString(l.name) + (no_point ? tr("  — no lit point") : QString()));
     item->setCheckState(l.visible ? Qt::Checked : Qt::Unchecked);
     QString tip = l.method == HighlightMethod::ProjectedTexture ? tr("Projected texture")
                                                                 : tr("Halfway vector");
     if (l.solo) tip += tr(" · solo");
+    if (no_point)
+      tip +=
+          tr(" · no point of its region is lit and seen for this light and view: move the "
+             "light or the camera, or widen the region");
     item->setToolTip(tip);
     QFont font = item->font();
     font.setBold(l.solo);
@@ -97,12 +102,21 @@ void LayersPanel::refresh() {
   refreshing_ = false;
 }
 
+void LayersPanel::set_unlit(std::vector<bool> unlit) {
+  if (unlit == unlit_) return;
+  unlit_ = std::move(unlit);
+  refresh();
+}
+
 void LayersPanel::item_changed(QListWidgetItem* item) {
   if (refreshing_) return;
   const int row = list_->row(item);
   const HighlightLayer* l = document_.layer(row);
   if (!l) return;
-  const std::string name = item->text().trimmed().toStdString();
+  QString text = item->text().trimmed();
+  const QString marker = tr("— no lit point");
+  if (text.endsWith(marker)) text = text.left(text.size() - marker.size()).trimmed();
+  const std::string name = text.toStdString();
   const bool visible = item->checkState() == Qt::Checked;
   if (!name.empty() && name != l->name) {
     document_.edit_layer(row, tr("Rename Layer"),
