@@ -31,7 +31,8 @@ vec3 glint_safe_normalize(vec3 v, vec3 fallback) {
   return l > 1e-12 ? v / l : fallback;
 }
 
-float glint_sign(float x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+// sgn(0) = +1, as the split operator (eq. 4) defines it (anjyo.cpp's sign()).
+float glint_sign(float x) { return x < 0.0 ? -1.0 : 1.0; }
 
 // glintLight / glintViewer: xyz and w = 0 for a direction (towards light or viewer), 1 for a position.
 vec3 glint_halfway(vec3 p) {

@@ -59,8 +59,8 @@ TEST(Anjyo, SplitPushesEachQuadrantApart) {
   p.split_v = 0.05f;
   const glm::vec3 unit = glm::normalize(h);
   expect_vec(anjyo_halfway(unit, N, frame, p), glm::normalize(unit - glm::vec3(0.05f, -0.05f, 0)));
-  // The centre itself (H = N) stays: sgn(0) = 0.
-  expect_vec(anjyo_halfway(N, N, frame, p), N);
+  // The centre itself (H = N): sgn(0) = +1 as the paper defines it, so it moves by −γ.
+  expect_vec(anjyo_halfway(N, N, frame, p), glm::normalize(N - glm::vec3(0.05f, 0.05f, 0)));
 }
 
 TEST(Anjyo, RotationTurnsTheFrameForLaterOperators) {

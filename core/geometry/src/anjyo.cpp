@@ -14,8 +14,9 @@ glm::vec3 safe_normalize(const glm::vec3& v, const glm::vec3& fallback) {
   return length > 1e-12f ? v / length : fallback;
 }
 
+// sgn with sgn(0) = +1, as the split operator (eq. 4) defines it.
 float sign(float x) {
-  return x > 0.f ? 1.f : (x < 0.f ? -1.f : 0.f);
+  return x < 0.f ? -1.f : 1.f;
 }
 
 }  // namespace
