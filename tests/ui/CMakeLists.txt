@@ -32,7 +32,8 @@ set(glint_ui_test_functions
   savedFilesStayBelowTheDocument
   sameDocumentLightAndCameraGiveTheSamePicture
   layerWithNoLitPointSaysSo
-  recentFilesAreCanonicalAbsolutePaths)
+  recentFilesAreCanonicalAbsolutePaths
+  relativeOpenSavesLikeAbsolute)
 foreach(fn IN LISTS glint_ui_test_functions)
   add_test(NAME Studio.${fn} COMMAND glint_ui_tests ${fn})
   set_tests_properties(Studio.${fn} PROPERTIES LABELS ui TIMEOUT 300

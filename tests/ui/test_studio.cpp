@@ -775,6 +775,29 @@ class StudioTest : public QObject {
     std::filesystem::remove_all(folder / "models");
   }
 
+  // Started in the model's folder with a relative path, Save writes the same document as with an
+  // absolute path: beside the model, naming it relatively.
+  void relativeOpenSavesLikeAbsolute() {
+    const std::filesystem::path folder = dir() / "relative";
+    std::filesystem::create_directories(folder);
+    std::filesystem::copy_file(kBear, folder / "bear.off",
+                               std::filesystem::copy_options::overwrite_existing);
+    const QString before = QDir::currentPath();
+    QDir::setCurrent(QString::fromStdString(folder.string()));
+    {
+      StudioFixture f;
+      QVERIFY(f.open("bear.off"));
+      f.document().edit_layer(0, "Tint", [](HighlightLayer& l) { l.color = {1.f, 0.5f, 0.5f}; });
+      QVERIFY2(f.window().save(), qPrintable(f.error_text.value_or("")));
+    }
+    QDir::setCurrent(before);
+    const HighlightDocument saved = load_sidecar(folder / "bear.off.glint.json");
+    QCOMPARE(saved.model_file, std::string("bear.off"));
+    StudioFixture g;
+    QVERIFY(g.open(folder / "bear.off.glint.json"));
+    QCOMPARE(g.document().highlights().layers[0].color, glm::vec3(1.f, 0.5f, 0.5f));
+  }
+
   void documentationScreenshots() {
     const QString out = qEnvironmentVariable("GLINT_DOC_SCREENSHOTS");
     if (out.isEmpty()) QSKIP("set GLINT_DOC_SCREENSHOTS to a folder to write the screenshots");

@@ -43,16 +43,23 @@ std::unique_ptr<LoadedModel> MeshLoader::load(
   };
   auto model = std::make_unique<LoadedModel>();
   std::optional<HighlightDocument> highlights;
-  std::filesystem::path model_file = file;
-  std::filesystem::path sidecar = sidecar_override.value_or(std::filesystem::path());
+  // Absolute from here on: a document opened by a relative path (Studio started in the model's
+  // folder) is saved and names its files exactly as one opened by an absolute path.
+  auto absolute = [](const std::filesystem::path& p) {
+    std::error_code error;
+    return p.empty() ? p : std::filesystem::absolute(p, error).lexically_normal();
+  };
+  std::filesystem::path model_file = absolute(file);
+  std::filesystem::path sidecar = absolute(sidecar_override.value_or(std::filesystem::path()));
   if (is_sidecar(file) && !sidecar_override) {
     // A sidecar opens its model.
     report("Reading the highlight document", 0.0);
     highlights = load_sidecar(file);
-    sidecar = file;
+    sidecar = model_file;
     if (highlights->model_file.empty())
       throw InputError(file.string(), "/model/file", "the document names no model");
-    model_file = file.parent_path() / std::filesystem::path(highlights->model_file);
+    model_file =
+        (sidecar.parent_path() / std::filesystem::path(highlights->model_file)).lexically_normal();
   }
   if (sidecar.empty()) sidecar = sidecar_path_for(model_file);
 

@@ -134,11 +134,12 @@ std::string StudioDocument::make_layer_texture_editable(int index) {
   return id;
 }
 
-void StudioDocument::save(const std::filesystem::path& sidecar, const CameraState& camera) {
+void StudioDocument::save(const std::filesystem::path& given, const CameraState& camera) {
   if (!model_) return;
   HighlightDocument out = highlights_;
-  const std::filesystem::path new_base = sidecar.parent_path();
   std::error_code ec;
+  const std::filesystem::path sidecar = std::filesystem::absolute(given, ec).lexically_normal();
+  const std::filesystem::path new_base = sidecar.parent_path();
   // The sidecar names the model relative to its own folder, never above it (a sidecar must not
   // lead a reader outside its folder): refused before anything is written.
   const std::filesystem::path model_file =
