@@ -151,15 +151,16 @@ void expect_same_pictures(const Placement& at, const Lighting& lighting, const c
   const Pictures placed = draw(at, lighting, frame);
   const Image ref_outline = outline_mask(reference.outlines);
   const Image placed_outline = outline_mask(placed.outlines);
-  ASSERT_GT(covered_pixels(reference.projected), 100u) << label << ": the unit-scale star is missing";
+  ASSERT_GT(covered_pixels(reference.projected), 100u)
+      << label << ": the unit-scale star is missing";
   ASSERT_GT(covered_pixels(reference.halfway), 100u) << label;
   ASSERT_GT(covered_pixels(ref_outline), 300u) << label;
   const double projected = intersection_over_union(placed.projected, reference.projected);
   const double halfway = intersection_over_union(placed.halfway, reference.halfway);
   const double outlines = intersection_over_union(placed_outline, ref_outline);
   std::cout << "[ IoU      ] " << at.name << " " << label << ": projected " << projected << " ("
-            << covered_pixels(placed.projected) << " px), halfway " << halfway << ", outlines " << outlines
-            << "\n";
+            << covered_pixels(placed.projected) << " px), halfway " << halfway << ", outlines "
+            << outlines << "\n";
   // Same triangles and the same interpolants: only rasterisation of the float positions
   // differs, a fraction of a pixel along the highlight's rim (about 1 % of a 20-pixel disc).
   // Silhouette lines are 1–2 pixels wide, so a sub-pixel shift costs them more.

@@ -42,9 +42,9 @@ FileLayout parse_obj(std::string_view bytes, const std::string& name, PolygonSou
           throw InputError(name, line_place(lines.number()),
                            "vertex coordinate " + quote(word) + " is not a finite number");
         if (!to_coordinate(x, xyz[c]))
-          throw InputError(name, line_place(lines.number()),
-                           "vertex coordinate " + quote(word)
-                               + " is beyond single precision (±3.4e38)");
+          throw InputError(
+              name, line_place(lines.number()),
+              "vertex coordinate " + quote(word) + " is beyond single precision (±3.4e38)");
       }
       soup.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
     } else if (keyword == "f") {
