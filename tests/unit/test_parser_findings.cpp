@@ -4,6 +4,7 @@
 // messages are clear. The answers come from reading each file by hand.
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -99,6 +100,39 @@ TEST(ParserFindings, RepeatedCornersLeaveNoShortPolygonForTheTriangulation) {
   for (const std::string& w : m.report.warnings)
     warned |= w.rfind("1 repeated corners", 0) == 0;
   EXPECT_TRUE(warned);
+}
+
+TEST(ParserFindings, LongPolygonsDropTheirRepeats) {
+  // A convex polygon of n corners on a circle, visited once more in part at its end (repeats).
+  const auto polygon = [](int n, int repeats) {
+    std::string obj;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * 3.141592653589793 * i / n;
+      obj += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+    }
+    obj += "f";
+    for (int i = 1; i <= n; ++i)
+      obj += " " + std::to_string(i);
+    for (int i = 1; i <= repeats; ++i)
+      obj += " " + std::to_string(2 * i);
+    return obj + "\n";
+  };
+  for (const int n : {10, 300}) {
+    const LoadedMesh m = load_mesh_from_bytes(polygon(n, 5), MeshFormat::Obj, "ring.obj");
+    EXPECT_EQ(m.mesh.face_count(), std::size_t(n - 2)) << n;
+    bool warned = false;
+    for (const std::string& w : m.report.warnings)
+      warned |= w.rfind("5 repeated corners", 0) == 0;
+    EXPECT_TRUE(warned) << n;
+  }
+  // A fuzzer's polygon of 400,000 corners on three vertices: the repeats go in one sort.
+  std::string big = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n400000";
+  for (int i = 0; i < 400000; ++i)
+    big += i % 3 == 0 ? " 0" : (i % 3 == 1 ? " 1" : " 2");
+  const auto start = std::chrono::steady_clock::now();
+  const LoadedMesh m = load_mesh_from_bytes(big + "\n", MeshFormat::Off, "big.off");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  EXPECT_EQ(m.mesh.face_count(), 1u);
 }
 
 TEST(ParserFindings, CoordinateBeyondFloatIsANumberError) {

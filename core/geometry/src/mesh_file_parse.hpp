@@ -33,7 +33,7 @@ class PolygonSoup {
   void end_polygon(std::uint64_t place);
 
  private:
-  std::vector<Index> sorted_;  // the open polygon's corners, sorted, once it grows long
+  static constexpr std::size_t kLinearSearch = 64;  // corners searched one by one
 };
 
 struct FileLayout {

@@ -5,11 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <istream>
 #include <optional>
 #include <span>
-#include <sstream>
-#include <streambuf>
 
 #include <glm/geometric.hpp>
 

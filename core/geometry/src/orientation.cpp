@@ -16,15 +16,18 @@ bool forward(const TriangleMesh& mesh, const MeshTopology& topo, Index f, Index 
   return false;
 }
 
+// Six times face f's signed-volume contribution, p0 · (p1 × p2).
+double volume_term(const TriangleMesh& mesh, Index f) {
+  const glm::uvec3 t = mesh.triangles[f];
+  return glm::dot(glm::dvec3(mesh.positions[t.x]),
+                  glm::cross(glm::dvec3(mesh.positions[t.y]), glm::dvec3(mesh.positions[t.z])));
+}
+
 // A closed, consistent mesh is inside out where one of its components encloses negative volume.
 bool inside_out_anywhere(const TriangleMesh& mesh, const MeshTopology& topo) {
   std::vector<double> volume(topo.component_count, 0.0);
-  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
-    const glm::uvec3 t = mesh.triangles[f];
-    volume[topo.face_component[f]] +=
-        glm::dot(glm::dvec3(mesh.positions[t.x]),
-                 glm::cross(glm::dvec3(mesh.positions[t.y]), glm::dvec3(mesh.positions[t.z])));
-  }
+  for (std::size_t f = 0; f < mesh.face_count(); ++f)
+    volume[topo.face_component[f]] += volume_term(mesh, Index(f));
   for (double v : volume)
     if (v < 0) return true;
   return false;
@@ -85,10 +88,7 @@ OrientationReport orient_outward(TriangleMesh& mesh, MeshTopology& topo) {
     if (closed) {
       double volume = 0;
       for (Index f : patch) {
-        const glm::uvec3 t = mesh.triangles[f];
-        const double s =
-            glm::dot(glm::dvec3(mesh.positions[t.x]),
-                     glm::cross(glm::dvec3(mesh.positions[t.y]), glm::dvec3(mesh.positions[t.z])));
+        const double s = volume_term(mesh, f);
         volume += (flip[f] != 0) != invert ? -s : s;
       }
       if (volume < 0) {

@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "mesh_file_parse.hpp"
 
@@ -8,24 +10,10 @@ namespace glint::detail {
 
 void PolygonSoup::add_corner(Index v) {
   const std::size_t first = offsets.back();
-  const std::size_t n = corners.size() - first;
-  // Polygons are short; a long one (a fuzzer's) is searched no worse than linearly per corner
-  // up to a bound, then by a sorted copy.
-  constexpr std::size_t kLinear = 64;
-  bool repeated = false;
-  if (n <= kLinear) {
-    repeated =
-        std::find(corners.begin() + std::ptrdiff_t(first), corners.end(), v) != corners.end();
-  } else {
-    if (sorted_.size() != n) {
-      sorted_.assign(corners.begin() + std::ptrdiff_t(first), corners.end());
-      std::sort(sorted_.begin(), sorted_.end());
-    }
-    const auto at = std::lower_bound(sorted_.begin(), sorted_.end(), v);
-    repeated = at != sorted_.end() && *at == v;
-    if (!repeated) sorted_.insert(at, v);
-  }
-  if (repeated) {
+  // Polygons are short: a linear search per corner. A long one (a fuzzer's) takes its corners
+  // as they come and drops the repeats once, sorted, when it ends.
+  if (corners.size() - first <= kLinearSearch
+      && std::find(corners.begin() + std::ptrdiff_t(first), corners.end(), v) != corners.end()) {
     ++repeated_corners;
     return;
   }
@@ -33,9 +21,25 @@ void PolygonSoup::add_corner(Index v) {
 }
 
 void PolygonSoup::end_polygon(std::uint64_t place) {
+  const std::size_t first = offsets.back();
+  if (corners.size() - first > kLinearSearch) {
+    // Keep each vertex's first visit, in order: sort (vertex, position), mark later visits.
+    std::vector<std::pair<Index, std::size_t>> visits;
+    visits.reserve(corners.size() - first);
+    for (std::size_t i = first; i < corners.size(); ++i)
+      visits.emplace_back(corners[i], i);
+    std::sort(visits.begin(), visits.end());
+    std::vector<bool> repeat(corners.size() - first, false);
+    for (std::size_t k = 1; k < visits.size(); ++k)
+      if (visits[k].first == visits[k - 1].first) repeat[visits[k].second - first] = true;
+    std::size_t kept = first;
+    for (std::size_t i = first; i < corners.size(); ++i)
+      if (!repeat[i - first]) corners[kept++] = corners[i];
+    repeated_corners += corners.size() - kept;
+    corners.resize(kept);
+  }
   offsets.push_back(corners.size());
   places.push_back(place);
-  sorted_.clear();
 }
 
 bool to_coordinate(double value, float& out) {
