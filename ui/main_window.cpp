@@ -466,8 +466,16 @@ bool MainWindow::save() {
 bool MainWindow::save_as(const std::filesystem::path& sidecar) {
   if (!document_.has_model()) return false;
   try {
-    document_.save(sidecar, camera_state(viewport_->camera()));
-    statusBar()->showMessage(tr("Saved %1").arg(QString::fromStdString(sidecar.string())), 4000);
+    const std::vector<std::string> missing =
+        document_.save(sidecar, camera_state(viewport_->camera()));
+    if (missing.empty())
+      statusBar()->showMessage(tr("Saved %1").arg(QString::fromStdString(sidecar.string())), 4000);
+    else
+      statusBar()->showMessage(tr("Saved %1; %2 texture(s) it names are missing, first %3")
+                                   .arg(QString::fromStdString(sidecar.string()))
+                                   .arg(missing.size())
+                                   .arg(QString::fromStdString(missing.front())),
+                               10000);
     update_title();
     return true;
   } catch (const InputError& e) {

@@ -11,6 +11,7 @@ add_library(glint_core STATIC
   src/direction_field.cpp
   src/error.cpp
   src/face_clusters.cpp
+  src/file_set.cpp
   src/halfway.cpp
   src/highlight_solver.cpp
   src/maximal_intensity.cpp

@@ -30,6 +30,8 @@ set(glint_ui_test_functions
   compareViewMeasuresCoverage
   zoomAndReopenKeepTheModelInView
   savedFilesStayBelowTheDocument
+  saveAfterTheTexturesFolderVanishedWritesEveryTexture
+  aFailedSaveKeepsTheDocumentAndThePreviousSet
   sameDocumentLightAndCameraGiveTheSamePicture
   layerWithNoLitPointSaysSo
   recentFilesAreCanonicalAbsolutePaths

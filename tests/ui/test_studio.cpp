@@ -636,6 +636,83 @@ class StudioTest : public QObject {
     QVERIFY2(reopened > 2000, qPrintable(QString("model pixels %1").arg(reopened)));
   }
 
+  // A copy of the bear alone in a new, empty folder below the test folder.
+  std::filesystem::path bear_in_fresh_folder(const std::string& name) const {
+    const std::filesystem::path folder = dir() / name;
+    std::filesystem::remove_all(folder);
+    std::filesystem::create_directories(folder);
+    std::filesystem::copy_file(kBear, folder / "bear.off");
+    return folder / "bear.off";
+  }
+
+  // Every save writes every file the sidecar names: a textures folder deleted under a running
+  // session is written again whole, not with only the texture just painted.
+  void saveAfterTheTexturesFolderVanishedWritesEveryTexture() {
+    const std::filesystem::path model = bear_in_fresh_folder("vanished");
+    const std::filesystem::path folder = model.parent_path();
+    StudioFixture f;
+    QVERIFY(f.open(model));
+    f.window().layers_panel()->add_layer();
+    f.document().set_current_layer(0);
+    f.window().painter()->new_texture(64);
+    f.window().painter()->fill();
+    f.document().set_current_layer(1);
+    f.window().painter()->new_texture(64);
+    f.window().painter()->fill();
+    QVERIFY(f.window().save());
+    const HighlightDocument first = f.document().highlights();
+    QVERIFY(first.layers[0].texture != first.layers[1].texture);
+    const Image kept = *f.document().textures().find(first.layers[0].texture);
+    std::filesystem::remove_all(folder / "bear.textures");
+    // One stroke on the second layer's texture, then Save.
+    f.window().show_painter();
+    QApplication::processEvents();
+    ui::TextureCanvas* canvas = f.window().painter()->canvas();
+    f.window().painter()->brush().color = {0.1f, 0.9f, 0.1f};
+    const QRectF r = canvas->image_rect();
+    drag(canvas, r.center(), r.center() + QPointF(r.width() * 0.2, 0));
+    QVERIFY(f.document().modified());
+    QVERIFY(f.window().save());
+    QVERIFY(!f.document().modified());
+    const HighlightDocument saved = load_sidecar(sidecar_path_for(model));
+    for (const HighlightLayer& l : saved.layers)
+      QVERIFY2(std::filesystem::exists(folder / l.texture), l.texture.c_str());
+    QCOMPARE(differing_pixels(read_png(folder / saved.layers[0].texture), kept), std::size_t(0));
+    QCOMPARE(differing_pixels(read_png(folder / saved.layers[1].texture),
+                              *f.document().textures().find(saved.layers[1].texture)),
+             std::size_t(0));
+  }
+
+  // A save that fails (here the sidecar's name is taken by a folder) shows the error, keeps the
+  // unsaved document and leaves the previous set as it was, with no new texture beside it.
+  void aFailedSaveKeepsTheDocumentAndThePreviousSet() {
+    const std::filesystem::path model = bear_in_fresh_folder("failed-save");
+    const std::filesystem::path folder = model.parent_path();
+    StudioFixture f;
+    QVERIFY(f.open(model));
+    QVERIFY(f.window().save());
+    const std::string before = [&] {
+      std::ifstream in(sidecar_path_for(model));
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    }();
+    f.window().painter()->new_texture(64);
+    f.window().painter()->fill();
+    const std::filesystem::path taken = folder / "taken.glint.json";
+    std::filesystem::create_directories(taken);
+    QVERIFY(!f.window().save_as(taken));
+    QVERIFY(f.error_text && f.error_text->contains("taken.glint.json"));
+    QVERIFY(f.error_text->contains("folder"));
+    QVERIFY(f.document().modified());
+    QVERIFY(f.window().isWindowModified());
+    QVERIFY(!std::filesystem::exists(folder / "bear.textures"));
+    std::ifstream in(sidecar_path_for(model));
+    QCOMPARE(std::string(std::istreambuf_iterator<char>(in), {}), before);
+    // The document is intact: the next Save writes it.
+    f.error_text.reset();
+    QVERIFY(f.window().save());
+    QVERIFY(std::filesystem::exists(folder / f.document().highlights().layers[0].texture));
+  }
+
   // Every file a saved sidecar names lies below its folder: the model (a save elsewhere is
   // refused, the document kept) and textures (an imported PNG from elsewhere is copied in, the
   // original never written).

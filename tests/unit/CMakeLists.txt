@@ -12,6 +12,7 @@ add_executable(glint_unit_tests
   test_bad_input.cpp
   test_curvature.cpp
   test_every_model.cpp
+  test_file_set.cpp
   test_halfway.cpp
   test_highlight_solver.cpp
   test_maximal_intensity.cpp

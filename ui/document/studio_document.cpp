@@ -3,6 +3,7 @@
 #include <system_error>
 
 #include "glint/geometry/error.hpp"
+#include "glint/geometry/file_set.hpp"
 #include "glint/geometry/sidecar.hpp"
 
 #include "commands/document_commands.hpp"
@@ -134,8 +135,9 @@ std::string StudioDocument::make_layer_texture_editable(int index) {
   return id;
 }
 
-void StudioDocument::save(const std::filesystem::path& given, const CameraState& camera) {
-  if (!model_) return;
+std::vector<std::string> StudioDocument::save(const std::filesystem::path& given,
+                                              const CameraState& camera) {
+  if (!model_) return {};
   HighlightDocument out = highlights_;
   std::error_code ec;
   const std::filesystem::path sidecar = std::filesystem::absolute(given, ec).lexically_normal();
@@ -151,63 +153,74 @@ void StudioDocument::save(const std::filesystem::path& given, const CameraState&
                      "a document is saved in its model's folder or a folder above it, so that it "
                      "names the model by a relative path; "
                          + model_->path.string() + " is not below " + new_base.string());
+  if (!std::filesystem::is_regular_file(model_->path, ec))
+    throw InputError(model_->path.string(), "",
+                     "the model file has vanished since it was opened; a document names its "
+                     "model, so put the model back (or a copy of it) before saving");
   // A texture file outside the document's folder (imported from elsewhere) is copied into
   // `<stem>.textures/`: the sidecar names only files below its folder, and painting never writes
   // back to someone else's file.
   auto outside = [](const std::filesystem::path& relative) {
     return relative.empty() || relative.is_absolute() || *relative.begin() == "..";
   };
-  if (std::filesystem::absolute(new_base, ec)
-      != std::filesystem::absolute(textures_.base_dir(), ec)) {
-    // Saved elsewhere: textures on disk are named again relative to the new folder; unsaved ones
-    // keep their relative names and are written there.
-    TextureStore moved;
-    moved.set_base_dir(new_base);
-    for (std::size_t i = 0; i < out.layers.size(); ++i) {
-      HighlightLayer& l = out.layers[i];
-      const std::string& old_id = highlights_.layers[i].texture;
-      if (TextureStore::is_builtin(old_id)) continue;
-      bool unsaved = textures_.unsaved(old_id);
-      if (!unsaved) {
-        const std::filesystem::path file = textures_.file_for(old_id);
-        const std::filesystem::path relative =
-            std::filesystem::absolute(file, ec).lexically_relative(
-                std::filesystem::absolute(new_base, ec));
-        if (outside(relative)) {
-          l.texture = moved.new_painted_id(model_stem(), file.stem().string());
-          unsaved = true;
-        } else {
-          l.texture = relative.generic_string();
-        }
-      }
-      if (const Image* image = textures_.find(old_id)) moved.put(l.texture, *image, unsaved);
+  const bool moved = std::filesystem::absolute(new_base, ec)
+                     != std::filesystem::absolute(textures_.base_dir(), ec);
+  // Saved elsewhere: textures on disk are named again relative to the new folder; unsaved ones
+  // keep their relative names and are written there. The new store replaces the old one only once
+  // the whole set is on disk.
+  TextureStore relocated;
+  TextureStore& store = moved ? relocated : textures_;
+  if (moved) relocated.set_base_dir(new_base);
+  for (std::size_t i = 0; i < out.layers.size(); ++i) {
+    HighlightLayer& l = out.layers[i];
+    const std::string& old_id = highlights_.layers[i].texture;
+    if (TextureStore::is_builtin(old_id)) continue;
+    bool unsaved = textures_.unsaved(old_id);
+    std::filesystem::path relative = std::filesystem::path(old_id).lexically_normal();
+    if (moved && !unsaved) {
+      relative = std::filesystem::absolute(textures_.file_for(old_id), ec)
+                     .lexically_relative(std::filesystem::absolute(new_base, ec));
+      l.texture = relative.generic_string();
     }
-    moved.save_unsaved();
-    textures_ = std::move(moved);
-  } else {
-    for (HighlightLayer& l : out.layers) {
-      if (TextureStore::is_builtin(l.texture) || textures_.unsaved(l.texture)) continue;
-      if (!outside(std::filesystem::path(l.texture).lexically_normal())) continue;
-      const Image* image = textures_.find(l.texture);
-      if (!image) continue;
-      const std::string id =
-          textures_.new_painted_id(model_stem(), std::filesystem::path(l.texture).stem().string());
-      textures_.put(id, *image, true);
-      l.texture = id;
+    const Image* image = textures_.find(old_id);
+    if (outside(relative) && !image)
+      throw InputError(textures_.file_for(old_id).string(), "",
+                       "lies outside the document's folder and cannot be read, so it cannot be "
+                       "copied beside the document: "
+                           + textures_.error(old_id));
+    if (!unsaved && outside(relative)) {
+      l.texture = store.new_painted_id(model_stem(), std::filesystem::path(old_id).stem().string());
+      unsaved = true;
     }
-    textures_.save_unsaved();
+    if (moved && image) relocated.put(l.texture, *image, unsaved);
+    if (!moved && unsaved && l.texture != old_id) textures_.put(l.texture, *image, true);
   }
   out.model_file = model_file.generic_string();
   out.model_sha256 = model_->sha256;
   out.camera = camera;
+
+  // Every file the sidecar names is written (or found on disk), with the sidecar, as one set.
+  std::vector<std::string> named;
+  for (const HighlightLayer& l : out.layers)
+    named.push_back(l.texture);
+  std::vector<std::string> missing;
+  std::vector<FileInSet> files = store.files_to_save(named, missing);
+  const std::string text = sidecar_to_json(out);
+  files.push_back({sidecar, [&text](std::ostream& stream) { stream << text; }});
   // A sidecar that could not be read when the model was opened is kept, not overwritten.
   if (!model_->sidecar_problem.empty() && std::filesystem::exists(sidecar, ec)) {
     std::filesystem::path backup = sidecar;
     backup += ".unreadable";
-    std::filesystem::rename(sidecar, backup, ec);
-    model_->sidecar_problem.clear();
+    std::filesystem::copy_file(sidecar, backup, std::filesystem::copy_options::overwrite_existing,
+                               ec);
+    if (ec)
+      throw InputError(backup.string(), "",
+                       "cannot keep the unreadable document before saving: " + ec.message());
   }
-  save_sidecar(out, sidecar);
+  write_file_set(files);
+  model_->sidecar_problem.clear();
+  store.mark_saved();
+  if (moved) textures_ = std::move(relocated);
   sidecar_ = sidecar;
   const bool layers_renamed = out.layers != highlights_.layers;
   highlights_ = std::move(out);
@@ -218,6 +231,7 @@ void StudioDocument::save(const std::filesystem::path& given, const CameraState&
   }
   undo_.setClean();
   emit_modified();
+  return missing;
 }
 
 }  // namespace glint::ui

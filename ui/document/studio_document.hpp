@@ -80,8 +80,11 @@ class StudioDocument : public QObject {
   std::string make_layer_texture_editable(int layer);
   std::string model_stem() const;
 
-  // Saves textures and then the sidecar, atomically; throws InputError naming the file.
-  void save(const std::filesystem::path& sidecar, const CameraState& camera);
+  // Saves the sidecar and every texture it names as one set that appears whole or not at all
+  // (file_set.hpp); throws InputError naming the file, and then nothing changed on disk or here.
+  // Returns the textures the sidecar names that are missing on disk and could not be written
+  // (they were already missing when the document was opened).
+  std::vector<std::string> save(const std::filesystem::path& sidecar, const CameraState& camera);
   bool modified() const { return !undo_.isClean() || textures_.any_unsaved(); }
 
   // Used by the undo commands.

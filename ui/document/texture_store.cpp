@@ -1,5 +1,6 @@
 #include "document/texture_store.hpp"
 
+#include <set>
 #include <stdexcept>
 
 #include "glint/geometry/error.hpp"
@@ -86,18 +87,36 @@ bool TextureStore::any_unsaved() const {
   return false;
 }
 
-void TextureStore::save_unsaved() {
-  for (auto& [id, e] : entries_) {
-    if (!e.unsaved || !e.image || is_builtin(id)) continue;
+std::vector<FileInSet> TextureStore::files_to_save(const std::vector<std::string>& named,
+                                                   std::vector<std::string>& missing) {
+  std::vector<FileInSet> files;
+  std::set<std::string> listed;
+  auto add = [&](const std::string& id, const Image* image) {
+    if (!listed.insert(id).second) return;
     const std::filesystem::path file = file_for(id);
+    files.push_back({file, [image, name = file.string()](std::ostream& out) {
+                       const std::string bytes = encode_png(*image, name);
+                       out.write(bytes.data(), std::streamsize(bytes.size()));
+                     }});
+  };
+  for (auto& [id, e] : entries_)
+    if (e.unsaved && e.image && !is_builtin(id)) add(id, e.image.get());
+  for (const std::string& id : named) {
+    if (id.empty() || is_builtin(id) || listed.count(id)) continue;
     std::error_code ec;
-    std::filesystem::create_directories(file.parent_path(), ec);
-    if (ec)
-      throw InputError(file.parent_path().string(), "",
-                       "cannot create the folder: " + ec.message());
-    write_png(*e.image, file);
-    e.unsaved = false;
+    if (std::filesystem::is_regular_file(file_for(id), ec)) continue;
+    const auto it = entries_.find(id);
+    if (it != entries_.end() && it->second.image)
+      add(id, it->second.image.get());
+    else
+      missing.push_back(file_for(id).string());
   }
+  return files;
+}
+
+void TextureStore::mark_saved() {
+  for (auto& [id, e] : entries_)
+    e.unsaved = false;
 }
 
 std::string TextureStore::new_painted_id(const std::string& stem, const std::string& name) const {

@@ -1,7 +1,7 @@
 #pragma once
 // The highlight textures a document uses, by the id its layers name: "builtin:NAME" (drawn on
 // demand) or a PNG path relative to the sidecar's folder. Painted and edited textures stay in
-// memory, marked unsaved, until the document is saved; saving writes each one atomically.
+// memory, marked unsaved, until the document is saved with the sidecar as one set (file_set.hpp).
 // Images live at stable addresses (the renderer keeps pointers) and carry a version that is
 // bumped on every edit, so the renderer re-uploads exactly when something changed.
 
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "glint/geometry/file_set.hpp"
 #include "glint/render/image.hpp"
 
 namespace glint::ui {
@@ -38,9 +39,15 @@ class TextureStore {
   void touched(const std::string& id);
   bool unsaved(const std::string& id) const;
   bool any_unsaved() const;
-  // Writes every unsaved, non-built-in texture under the base folder; throws InputError naming
-  // the file on failure (the images stay unsaved).
-  void save_unsaved();
+  // What a save writes so that every texture of `named` is on disk with its current pixels:
+  // each unsaved image, and each named texture whose file has vanished while Studio holds its
+  // pixels (its folder deleted under a running session). A named file that is missing and was
+  // never held (missing when the document was opened) cannot be written: it is listed in
+  // `missing`. Nothing is written here; the images stay unsaved until mark_saved().
+  std::vector<FileInSet> files_to_save(const std::vector<std::string>& named,
+                                       std::vector<std::string>& missing);
+  // After a successful save: every image held is the one on disk.
+  void mark_saved();
   // A fresh id for a painted texture of the document `stem` (`<stem>.textures/<name>-N.png`).
   std::string new_painted_id(const std::string& stem, const std::string& name) const;
   // The id a PNG file gets (its path relative to the base folder, '/'-separated).

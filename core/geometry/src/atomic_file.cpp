@@ -10,7 +10,11 @@
 
 #include "glint/geometry/error.hpp"
 
+#include "file_steps.hpp"
+
 namespace glint {
+
+namespace detail {
 
 namespace {
 
@@ -22,16 +26,24 @@ bool sync_path(const std::filesystem::path& path, int flags) {
   return ok;
 }
 
-std::filesystem::path temporary_beside(const std::filesystem::path& file) {
-  std::random_device device;
-  const auto tag = std::to_string(::getpid()) + "-" + std::to_string(device() & 0xffffff);
-  return file.parent_path() / ("." + file.filename().string() + ".tmp-" + tag);
-}
+constexpr const char* kTemporaryMark = ".tmp-";
 
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& file,
-                           const std::function<void(std::ostream&)>& write) {
+std::filesystem::path temporary_beside(const std::filesystem::path& file) {
+  std::random_device device;
+  const auto tag = std::to_string(::getpid()) + "-" + std::to_string(device() & 0xffffff);
+  return file.parent_path() / ("." + file.filename().string() + kTemporaryMark + tag);
+}
+
+bool is_temporary_for(const std::string& name, const std::string& target_name) {
+  const std::string prefix = "." + target_name + kTemporaryMark;
+  return name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0
+         && name.find('/') == std::string::npos;
+}
+
+std::filesystem::path write_temporary(const std::filesystem::path& file,
+                                      const std::function<void(std::ostream&)>& write) {
   const std::string name = file.string();
   const std::filesystem::path temp = temporary_beside(file);
   auto fail = [&](const std::string& reason) {
@@ -52,13 +64,30 @@ void write_file_atomically(const std::filesystem::path& file,
     }
     out.flush();
     if (!out) fail("writing failed (disk full?)");
+    out.close();
+    if (out.fail()) fail("writing failed (disk full?)");
   }
   if (!sync_path(temp, O_RDONLY)) fail(std::string("cannot be flushed: ") + std::strerror(errno));
+  return temp;
+}
+
+void sync_folder(const std::filesystem::path& folder) {
+  sync_path(folder.empty() ? std::filesystem::path(".") : folder, O_RDONLY | O_DIRECTORY);
+}
+
+}  // namespace detail
+
+void write_file_atomically(const std::filesystem::path& file,
+                           const std::function<void(std::ostream&)>& write) {
+  const std::filesystem::path temp = detail::write_temporary(file, write);
   std::error_code ec;
   std::filesystem::rename(temp, file, ec);
-  if (ec) fail("cannot replace the file: " + ec.message());
-  const auto folder = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-  sync_path(folder, O_RDONLY | O_DIRECTORY);  // best effort: the rename itself is already atomic
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw InputError(file.string(), "", "cannot replace the file: " + ec.message());
+  }
+  detail::sync_folder(file.parent_path());  // best effort: the rename itself is already atomic
 }
 
 }  // namespace glint

@@ -16,6 +16,7 @@
 
 #include "glint/geometry/atomic_file.hpp"
 #include "glint/geometry/error.hpp"
+#include "glint/geometry/file_set.hpp"
 #include "glint/geometry/toon_ramp.hpp"
 
 namespace glint {
@@ -465,6 +466,7 @@ void save_sidecar(const HighlightDocument& document, const std::filesystem::path
 
 HighlightDocument load_sidecar(const std::filesystem::path& file) {
   const std::string name = file.string();
+  complete_interrupted_save(file);  // a save killed after its commit is finished first
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw InputError(name, "", "no such file");
   const auto size = std::filesystem::file_size(file, ec);

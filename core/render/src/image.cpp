@@ -81,7 +81,7 @@ Image read_png(const std::filesystem::path& file) {
   return image;
 }
 
-void write_png(const Image& image, const std::filesystem::path& file) {
+std::string encode_png(const Image& image, const std::string& name) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
   png.width = png_uint_32(image.width);
@@ -89,11 +89,16 @@ void write_png(const Image& image, const std::filesystem::path& file) {
   png.format = PNG_FORMAT_RGBA;
   png_alloc_size_t bytes = 0;
   if (!png_image_write_to_memory(&png, nullptr, &bytes, 0, image.rgba.data(), 0, nullptr))
-    throw InputError(file.string(), "", std::string("cannot encode PNG: ") + png.message);
+    throw InputError(name, "", std::string("cannot encode PNG: ") + png.message);
   std::string encoded(bytes, '\0');
   if (!png_image_write_to_memory(&png, encoded.data(), &bytes, 0, image.rgba.data(), 0, nullptr))
-    throw InputError(file.string(), "", std::string("cannot encode PNG: ") + png.message);
+    throw InputError(name, "", std::string("cannot encode PNG: ") + png.message);
   encoded.resize(bytes);
+  return encoded;
+}
+
+void write_png(const Image& image, const std::filesystem::path& file) {
+  const std::string encoded = encode_png(image, file.string());
   write_file_atomically(
       file, [&](std::ostream& out) { out.write(encoded.data(), std::streamsize(encoded.size())); });
 }

@@ -29,6 +29,7 @@ std::string sidecar_to_json(const HighlightDocument& document);
 HighlightDocument sidecar_from_json(const std::string& text, const std::string& name);
 
 void save_sidecar(const HighlightDocument& document, const std::filesystem::path& file);
+// Completes an interrupted save of this document set first (file_set.hpp).
 HighlightDocument load_sidecar(const std::filesystem::path& file);
 
 }  // namespace glint

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace glint {
@@ -27,6 +28,8 @@ Image make_image(int width, int height, std::uint8_t r = 0, std::uint8_t g = 0, 
 inline constexpr int kMaxImageSide = 8192;
 
 Image read_png(const std::filesystem::path& file);
+// The PNG bytes of an image; `name` is the file named in an error.
+std::string encode_png(const Image& image, const std::string& name);
 // Writes atomically (temporary file, then rename).
 void write_png(const Image& image, const std::filesystem::path& file);
 
