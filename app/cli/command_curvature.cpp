@@ -51,15 +51,25 @@ void write_csv(const std::string& file, const TriangleMesh& mesh, const Curvatur
 }  // namespace
 
 int run_curvature(const Tokens& tokens, std::ostream& out) {
-  const Arguments args(tokens, {{"--json", "--signed", "--eq12"}, {"--radius", "--out"}, 1, 1},
-                       "curvature");
+  const Arguments args(
+      tokens, {{"--json", "--signed", "--eq12"}, {"--radius", "--estimator", "--out"}, 1, 1},
+      "curvature");
   CurvatureOptions options;
   if (const auto r = args.number("--radius")) {
     if (!(*r > 0)) throw UsageError("--radius", "must be positive");
     options.radius = *r;
   }
   options.signed_angles = args.flag("--signed");
-  if (args.flag("--eq12")) options.estimator = CurvatureEstimator::WholeEdges;
+  std::string estimator =
+      args.flag("--eq12") ? "eq12" : args.value("--estimator").value_or("smooth");
+  if (estimator == "eq11")
+    options.estimator = CurvatureEstimator::ClippedEdges;
+  else if (estimator == "eq12")
+    options.estimator = CurvatureEstimator::WholeEdges;
+  else if (estimator == "smooth")
+    options.estimator = CurvatureEstimator::SmoothBall;
+  else
+    throw UsageError("--estimator", "expected smooth, eq11 or eq12, not '" + estimator + "'");
 
   const Surface surface(load_mesh(args.positional()[0]).mesh);
   surface.vertex_normals();  // per-pose inputs, not part of the curvature timing
@@ -81,7 +91,7 @@ int run_curvature(const Tokens& tokens, std::ostream& out) {
   Json j;
   j["vertices"] = surface.mesh().vertex_count();
   j["radius"] = field.radius;
-  j["estimator"] = args.flag("--eq12") ? "eq12" : "eq11";
+  j["estimator"] = estimator;
   j["signed"] = options.signed_angles;
   j["ms"] = ms;
   j["kmin"] = summary(std::move(kmin));

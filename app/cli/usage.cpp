@@ -7,10 +7,12 @@ std::string usage(const std::string& command) {
     return "usage: glint info MESH [--json]\n"
            "  Loads MESH (.obj .off .ply .stl) and reports counts, defects and size.\n";
   if (command == "curvature")
-    return "usage: glint curvature MESH [--radius R] [--signed] [--eq12] [--out FILE.csv] "
+    return "usage: glint curvature MESH [--radius R] [--signed] [--estimator smooth|eq11|eq12] "
+           "[--out FILE.csv] "
            "[--json]\n"
            "  Principal curvatures per vertex (curvature tensor in a ball of radius R;\n"
-           "  default 2 x mean edge length). --signed: convex > 0. --eq12: whole edge lengths.\n";
+           "  default 2 x mean edge length). --signed: convex > 0. --estimator: smooth ball\n"
+           "  weights (default), eq11 hard ball, eq12 whole edge lengths (also --eq12).\n";
   if (command == "probe")
     return "usage: glint probe MESH --light X,Y,Z [--point-light] (--view X,Y,Z | --eye X,Y,Z\n"
            "                   [--target X,Y,Z]) [--sigma S] [--radius R] [--signed] [--exact]\n"

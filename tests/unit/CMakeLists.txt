@@ -11,6 +11,7 @@ add_executable(glint_unit_tests
   test_atomic_file.cpp
   test_bad_input.cpp
   test_curvature.cpp
+  test_curvature_fidelity.cpp
   test_every_model.cpp
   test_file_set.cpp
   test_halfway.cpp

@@ -99,12 +99,12 @@ template <typename Measure>
 class BallAccumulator {
  public:
   BallAccumulator(const TriangleMesh& mesh, const MeshTopology& topo, Measure measure, float radius,
-                  bool clip)
+                  CurvatureEstimator estimator)
       : mesh_(mesh),
         topo_(topo),
         measure_(measure),
         radius_(radius),
-        clip_(clip),
+        estimator_(estimator),
         stamp_(mesh.vertex_count(), 0) {}
 
   SymmetricTensor tensor_at(Index v) {
@@ -149,8 +149,7 @@ class BallAccumulator {
         const EdgeMeasure m = measure_(topo_.vertex_edges[k]);
         const glm::vec3 d = mesh_.positions[w] - pu;
         // β·|e ∩ B|·ē ēᵀ = (β/|e|)·(|e ∩ B|/|e|)·d dᵀ, and the area share scales with |e ∩ B|/|e|.
-        const float fraction =
-            w_inside || !clip_ ? 1.f : clipped_fraction(pu, d, glm::dot(d, d), centre);
+        const float fraction = weighted_fraction(pu, d, w_inside, centre);
         const float wb = m.beta_per_length * fraction;
         xx += wb * d.x * d.x;
         xy += wb * d.x * d.y;
@@ -167,6 +166,32 @@ class BallAccumulator {
   }
 
  private:
+  // The weight of an edge from `inside` (in the ball) along d, in both sums: the fraction of it
+  // inside the ball (eq. 11), 1 (eq. 12), or the mean of the smooth weight along it.
+  float weighted_fraction(const glm::vec3& inside, const glm::vec3& d, bool both_inside,
+                          const glm::vec3& centre) const {
+    switch (estimator_) {
+      case CurvatureEstimator::WholeEdges:
+        return 1.f;
+      case CurvatureEstimator::ClippedEdges:
+        return both_inside ? 1.f : clipped_fraction(inside, d, glm::dot(d, d), centre);
+      case CurvatureEstimator::SmoothBall:
+        break;
+    }
+    const float t1 = both_inside ? 1.f : clipped_fraction(inside, d, glm::dot(d, d), centre);
+    // w is a polynomial of degree 4 in t on [0, t1]: 3-point Gauss-Legendre is exact.
+    constexpr float kNode = 0.387298335f;  // sqrt(3/5) / 2
+    const float inv_r2 = 1.f / (radius_ * radius_);
+    auto w = [&](float t) {
+      const glm::vec3 x = inside + t * d - centre;
+      const float q = std::max(0.f, 1.f - glm::dot(x, x) * inv_r2);
+      return q * q;
+    };
+    return t1
+           * (5.f / 18.f * (w(t1 * (0.5f - kNode)) + w(t1 * (0.5f + kNode)))
+              + 8.f / 18.f * w(0.5f * t1));
+  }
+
   // Fraction of the segment from `inside` (in the ball) along d that lies within the ball:
   // the root t ∈ [0, 1] of |inside + t·d − centre|² = r².
   float clipped_fraction(const glm::vec3& inside, const glm::vec3& d, float length2,
@@ -183,7 +208,7 @@ class BallAccumulator {
   const MeshTopology& topo_;
   Measure measure_;
   float radius_;
-  bool clip_;
+  CurvatureEstimator estimator_;
   Array<std::uint32_t> stamp_;
   std::uint32_t generation_ = 0;
   Array<Index> inside_;
@@ -246,11 +271,10 @@ CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshTopology& t
   const auto chunks = static_cast<std::ptrdiff_t>((nv + kChunk - 1) / kChunk);
   std::atomic<std::size_t> done{0};
   std::atomic<bool> cancelled{false};
-  const bool clip = options.estimator == CurvatureEstimator::ClippedEdges;
 #pragma omp parallel
   {
     auto lookup = [&edges](Index e) { return edges[e]; };
-    BallAccumulator ball(mesh, topology, lookup, float(field.radius), clip);
+    BallAccumulator ball(mesh, topology, lookup, float(field.radius), options.estimator);
 #pragma omp for schedule(dynamic, 1)
     for (std::ptrdiff_t chunk = 0; chunk < chunks; ++chunk) {
       if (cancelled.load(std::memory_order_relaxed)) continue;
@@ -311,15 +335,15 @@ CurvatureProbe::~CurvatureProbe() = default;
 PrincipalCurvature CurvatureProbe::at(Index face, const glm::vec3& point, const glm::vec3& normal,
                                       const CurvatureOptions& options) {
   const float radius = float(options.radius);
-  const bool clip = options.estimator == CurvatureEstimator::ClippedEdges;
-  if (!scratch_ || scratch_radius_ != radius || scratch_clip_ != clip
+  const CurvatureEstimator estimator = options.estimator;
+  if (!scratch_ || scratch_radius_ != radius || scratch_estimator_ != estimator
       || scratch_signed_ != options.signed_angles) {
     scratch_ = std::make_unique<Scratch>(Scratch{BallAccumulator<Scratch::OnTheFly>(
         mesh_, topology_,
         Scratch::OnTheFly{&mesh_, &topology_, &face_normals_, options.signed_angles}, radius,
-        clip)});
+        estimator)});
     scratch_radius_ = radius;
-    scratch_clip_ = clip;
+    scratch_estimator_ = estimator;
     scratch_signed_ = options.signed_angles;
   }
   const glm::uvec3& t = mesh_.triangles[face];

@@ -24,12 +24,13 @@ namespace glint {
 enum class CurvatureEstimator {
   ClippedEdges,  // eq. 11: |e ∩ B|
   WholeEdges,    // eq. 12: |e|, cheaper
+  SmoothBall,    // eq. 11 with |e ∩ B| replaced by ∫_e w, w = (1 − d²/r²)², d the distance to v
 };
 
 struct CurvatureOptions {
   double radius = 0.0;         // ball radius; 0 picks kDefaultRadiusFactor × mean edge length
   bool signed_angles = false;  // unsigned keeps W-shaped folds; signed: convex > 0, concave < 0
-  CurvatureEstimator estimator = CurvatureEstimator::ClippedEdges;
+  CurvatureEstimator estimator = CurvatureEstimator::SmoothBall;  // docs/mathematics.md
 
   bool operator==(const CurvatureOptions&) const = default;
 };
@@ -95,7 +96,8 @@ class CurvatureProbe {
   const Array<glm::vec3>& face_normals_;
   std::unique_ptr<Scratch> scratch_;
   float scratch_radius_ = 0.f;
-  bool scratch_clip_ = true, scratch_signed_ = false;
+  CurvatureEstimator scratch_estimator_ = CurvatureEstimator::SmoothBall;
+  bool scratch_signed_ = false;
 };
 
 // Curvature at a point of face `face` with barycentric (alpha, beta) relative to its first corner:
