@@ -1,6 +1,6 @@
 # glint_ui: the Qt6 widgets of Glint Studio. Qt6 + glint_render + glint_core. Debian's VTK Qt
 # module is built against Qt5 and is never linked: viewport/vtk_viewport.cpp is the bridge.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
 set(CMAKE_AUTOMOC ON)
 
@@ -32,7 +32,7 @@ add_library(glint_ui STATIC
 add_library(glint::ui ALIAS glint_ui)
 target_include_directories(glint_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glint_ui PUBLIC glint::render glint::core
-  Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
+  Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 target_compile_definitions(glint_ui PUBLIC
   GLINT_VERSION="${PROJECT_VERSION}"
   GLINT_DEMO_MODEL="${GLINT_MODELS_DIR}/cgal/bear.off")

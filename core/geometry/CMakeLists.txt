@@ -1,4 +1,4 @@
-# glint_core: the geometry core. OpenMesh, GLM, Eigen and nlohmann-json only: no Qt, no VTK.
+# glint_core: the geometry core. OpenMesh, GLM, OpenMP and nlohmann-json only: no Qt, no VTK.
 find_package(OpenMesh REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenMP REQUIRED)

@@ -48,6 +48,31 @@ void expect_contains(const std::string& message, const std::string& part) {
   EXPECT_NE(message.find(part), std::string::npos) << "message: " << message;
 }
 
+// Found by tests/fuzz: a quad whose last two corners coincide loses one of its two triangles;
+// the warning read the place of "the first polygon that lost everything", which did not exist.
+TEST(ParserFindings, AQuadLosingOneTriangleIsNamedInTheWarning) {
+  const LoadedMesh loaded = load_mesh(repro("fuzz_quad_losing_one_triangle.off"));
+  EXPECT_EQ(loaded.mesh.face_count(), 1u);
+  ASSERT_EQ(loaded.report.degenerate_faces_removed, 1u);
+  ASSERT_FALSE(loaded.report.warnings.empty());
+  EXPECT_NE(loaded.report.warnings.back().find("line 8"), std::string::npos)
+      << loaded.report.warnings.back();
+}
+
+// Found by tests/fuzz (UBSan): a PLY list length of 1e43 was cast to long long for the message.
+TEST(ParserFindings, AHugePlyListLengthIsNamedWithoutOverflow) {
+  const std::string message = error_of(repro("fuzz_ply_list_length_1e43.ply"));
+  EXPECT_NE(message.find("claims a list of 10000000000000000139372116959414099130712064 items"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("line 14: face 0"), std::string::npos) << message;
+  // The same for a vertex index of 1e66.
+  const std::string index = error_of(repro("fuzz_ply_vertex_index_1e66.ply"));
+  EXPECT_NE(index.find("refers to vertex 99999999999999994532233386824744512570964657"),
+            std::string::npos)
+      << index;
+}
+
 TEST(ParserFindings, OffHeaderWithoutEdgeCountKeepsEveryValueInPlace) {
   const LoadedMesh m = load_mesh(repro("silent_shift_no_edge_count.off"));
   ASSERT_EQ(m.mesh.vertex_count(), 4u);

@@ -104,7 +104,7 @@ LoadedMesh load_mesh_from_bytes(std::string_view bytes, MeshFormat format,
   for (std::size_t f = 0; f < soup.polygon_count(); ++f) {
     const std::span<const Index> polygon(soup.corners.data() + soup.offsets[f],
                                          soup.offsets[f + 1] - soup.offsets[f]);
-    const std::size_t before = mesh.triangles.size();
+    const std::size_t removed_before = report.degenerate_faces_removed;
     if (polygon.size() >= 3) {
       pieces.clear();
       detail::triangulate_polygon(polygon, mesh.positions, pieces);
@@ -118,7 +118,8 @@ LoadedMesh load_mesh_from_bytes(std::string_view bytes, MeshFormat format,
     } else {
       ++report.degenerate_faces_removed;  // fewer than three distinct corners
     }
-    if (mesh.triangles.size() == before && !first_degenerate) first_degenerate = f;
+    // The first polygon that lost a piece, wholly or in part, is the one the warning names.
+    if (report.degenerate_faces_removed > removed_before && !first_degenerate) first_degenerate = f;
   }
   if (mesh.triangles.empty())
     throw InputError(name, std::string(layout.place_unit) + " " + std::to_string(soup.places[0]),

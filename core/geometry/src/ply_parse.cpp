@@ -6,6 +6,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <optional>
 #include <string>
@@ -19,6 +20,15 @@
 namespace glint::detail {
 
 namespace {
+
+// A number read from the file as text for a message, whatever its size (a count or an index
+// may exceed every integer type): whole numbers in full, others as read, NaN as 'nan'.
+std::string number_text(double value) {
+  if (std::isnan(value)) return "'nan'";
+  char text[400];
+  std::snprintf(text, sizeof text, value == std::floor(value) ? "%.0f" : "%.17g", value);
+  return text;
+}
 
 enum class Encoding { Ascii, BinaryLittle, BinaryBig };
 
@@ -310,22 +320,18 @@ FileLayout parse_ply(std::string_view bytes, const std::string& name, PolygonSou
                            what.text() + " has a list length that is not a whole number");
         if (count < 0 || count > double(walk.remaining() / item_bytes + 1))
           throw InputError(name, walk.place(),
-                           what.text() + " claims a list of "
-                               + std::to_string(static_cast<long long>(count))
+                           what.text() + " claims a list of " + number_text(count)
                                + " items, more than the rest of the file holds");
         if (role == Role::FaceIndices && count < 3)
           throw InputError(name, walk.place(),
-                           "face " + std::to_string(r) + " has "
-                               + std::to_string(static_cast<long long>(count))
+                           "face " + std::to_string(r) + " has " + number_text(count)
                                + " corners; a face needs at least 3");
         for (std::size_t i = 0; i < static_cast<std::size_t>(count); ++i) {
           const double v = walk.value(p.type, what);
           if (role != Role::FaceIndices) continue;
           if (!(v >= 0 && v < double(vertex->count) && v == std::floor(v)))
             throw InputError(name, walk.place(),
-                             "face " + std::to_string(r) + " refers to vertex "
-                                 + (std::isfinite(v) ? std::to_string(static_cast<long long>(v))
-                                                     : std::string("'nan'"))
+                             "face " + std::to_string(r) + " refers to vertex " + number_text(v)
                                  + ", " + vertex_range(vertex->count));
           soup.add_corner(static_cast<Index>(v));
         }

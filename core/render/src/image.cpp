@@ -33,7 +33,7 @@ std::uint32_t big_endian(const unsigned char* p) {
 
 // Signature and image header, checked before libpng sees the data, for messages that say what
 // is wrong and so that no decoder allocates what a corrupt header claims.
-void check_png_header(const std::string& name, const std::string& bytes) {
+void check_png_header(const std::string& name, std::string_view bytes) {
   if (bytes.empty()) throw InputError(name, "", "file is empty");
   static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() < 8 || std::memcmp(bytes.data(), signature, 8) != 0)
@@ -64,6 +64,10 @@ Image read_png(const std::filesystem::path& file) {
   if (!in) throw InputError(name, "", "cannot be opened");
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(size));
+  return decode_png(bytes, name);
+}
+
+Image decode_png(std::string_view bytes, const std::string& name) {
   check_png_header(name, bytes);
 
   // libpng's simplified API reports every problem through png_image::message, without longjmp.

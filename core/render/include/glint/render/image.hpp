@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace glint {
@@ -28,6 +29,8 @@ Image make_image(int width, int height, std::uint8_t r = 0, std::uint8_t g = 0, 
 inline constexpr int kMaxImageSide = 8192;
 
 Image read_png(const std::filesystem::path& file);
+// The same from bytes held in memory; `name` is the file named in an error.
+Image decode_png(std::string_view bytes, const std::string& name);
 // The PNG bytes of an image; `name` is the file named in an error.
 std::string encode_png(const Image& image, const std::string& name);
 // Writes atomically (temporary file, then rename).
