@@ -417,7 +417,7 @@ void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {
   const bool from_sidecar = model->highlights.has_value();
   HighlightDocument highlights = from_sidecar ? *model->highlights : starter_document();
   const QString problem = QString::fromStdString(model->sidecar_problem);
-  const QStringList warnings = [&] {
+  QStringList warnings = [&] {
     QStringList w;
     for (const std::string& s : model->report.warnings)
       w << QString::fromStdString(s);
@@ -432,6 +432,13 @@ void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {
                               .arg(model->curvature_ms, 0, 'f', 0);
   document_.adopt(std::move(model), std::move(highlights));
   model_label_->setText(summary);
+  // A texture that cannot be drawn (an unknown built-in, a missing or broken PNG) is named; its
+  // layer draws nothing until another texture is chosen, the rest of the document draws.
+  for (const HighlightLayer& l : document_.highlights().layers)
+    if (l.method == HighlightMethod::ProjectedTexture && !document_.textures().find(l.texture))
+      warnings << tr("layer \"%1\": %2; it draws nothing until another texture is chosen")
+                      .arg(QString::fromStdString(l.name),
+                           QString::fromStdString(document_.textures().error(l.texture)));
   if (from_sidecar) {
     apply_camera_state(viewport_->camera(), document_.highlights().camera);
     viewport_->camera_moved();

@@ -2,6 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(glint
   arguments.cpp
+  command_check.cpp
   command_curvature.cpp
   command_info.cpp
   command_probe.cpp

@@ -10,6 +10,7 @@ namespace glint::cli {
 
 using Tokens = std::vector<std::string>;
 
+int run_check(const Tokens& tokens, std::ostream& out);
 int run_info(const Tokens& tokens, std::ostream& out);
 int run_curvature(const Tokens& tokens, std::ostream& out);
 int run_probe(const Tokens& tokens, std::ostream& out);

@@ -26,6 +26,7 @@ int dispatch(const std::string& command, const glint::cli::Tokens& rest) {
       std::cout << usage(command);
       return 0;
     }
+  if (command == "check") return run_check(rest, std::cout);
   if (command == "info") return run_info(rest, std::cout);
   if (command == "curvature") return run_curvature(rest, std::cout);
   if (command == "probe") return run_probe(rest, std::cout);

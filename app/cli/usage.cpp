@@ -6,6 +6,10 @@ std::string usage(const std::string& command) {
   if (command == "info")
     return "usage: glint info MESH [--json]\n"
            "  Loads MESH (.obj .off .ply .stl) and reports counts, defects and size.\n";
+  if (command == "check")
+    return "usage: glint check FILE... [--json]\n"
+           "  Validates meshes and sidecars (with the model and textures a sidecar names)\n"
+           "  without rendering. Exit status 0 when every file is usable, 1 when any is not.\n";
   if (command == "curvature")
     return "usage: glint curvature MESH [--radius R] [--signed] [--estimator smooth|eq11|eq12] "
            "[--out FILE.csv] "
@@ -39,6 +43,7 @@ std::string usage(const std::string& command) {
   return "usage: glint COMMAND [OPTIONS]\n"
          "commands:\n"
          "  info        mesh counts, defects and size\n"
+         "  check       validate meshes and sidecars without rendering\n"
          "  curvature   principal curvatures per vertex\n"
          "  probe       maximal-intensity points and highlight projectors\n"
          "  render      toon rendering with stylised highlights, to PNG\n"

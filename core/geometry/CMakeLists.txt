@@ -9,6 +9,7 @@ add_library(glint_core STATIC
   src/atomic_file.cpp
   src/curvature.cpp
   src/direction_field.cpp
+  src/document_check.cpp
   src/error.cpp
   src/face_clusters.cpp
   src/file_set.cpp

@@ -798,6 +798,34 @@ class StudioTest : public QObject {
 
   // A layer whose region holds no lit point says so in the layer list and the status bar, and
   // stays selectable; it recovers when the light reaches its region.
+  // Values the sidecar reader cannot judge alone are named on open, with their fallback: an
+  // unknown built-in texture, a missing PNG, region faces and a part beyond the model's.
+  void documentProblemsAreNamedOnOpen() {
+    const std::filesystem::path model = bear_in_fresh_folder("problems");
+    HighlightDocument d =
+        load_sidecar(std::filesystem::path(GLINT_TEST_DATA_DIR) / "sidecar/valid.glint.json");
+    d.layers.resize(2);
+    for (HighlightLayer& l : d.layers)
+      l.method = HighlightMethod::ProjectedTexture;
+    d.layers[0].texture = "builtin:no-such-shape";
+    d.layers[0].region.kind = LayerRegion::Kind::Faces;
+    d.layers[0].region.faces = {1, 2, 27648, 90000};
+    d.layers[1].texture = "gone.png";
+    d.layers[1].region.kind = LayerRegion::Kind::Component;
+    d.layers[1].region.component = 50;
+    save_sidecar(d, sidecar_path_for(model));
+    StudioFixture f;
+    QVERIFY2(f.open(sidecar_path_for(model)), qPrintable(f.error_text.value_or("")));
+    const QString message = f.window().statusBar()->currentMessage();
+    for (const char* expected :
+         {"/layers/0/region/faces: 2 of 4 faces are beyond the model's 27648",
+          "/layers/1/region/component: part 51 does not exist", "no built-in texture",
+          "gone.png: no such file"})
+      QVERIFY2(message.contains(expected), qPrintable(expected + QString("\n") + message));
+    QCOMPARE(f.document().highlights().layers.size(), std::size_t(2));  // nothing dropped
+    QVERIFY(model_pixels(f.grab()) > 2000);                             // the model still draws
+  }
+
   void layerWithNoLitPointSaysSo() {
     StudioFixture f;
     QVERIFY(f.open(write_two_spheres(dir()), dir() / "unlit.glint.json"));

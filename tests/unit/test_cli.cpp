@@ -163,10 +163,63 @@ TEST(Cli, UnwritableCsvIsAnError) {
                     1, "/nonexistent-folder/k.csv: ");
 }
 
+// glint check: every file in turn, every problem named with its place, status 1 when any file
+// is unusable; a sidecar is checked with its model and its textures.
+TEST(CliCheck, NamesEveryProblemOfEveryFile) {
+  const auto folder = std::filesystem::temp_directory_path() / "glint-cli-check";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  std::filesystem::copy_file(model("cgal/bear.off"), folder / "bear.off");
+  auto document = nlohmann::ordered_json::parse(
+      std::ifstream(glint::test::test_data_path("sidecar/valid.glint.json")));
+  document["model"]["file"] = "bear.off";
+  std::ofstream(folder / "good.glint.json") << document.dump(2);
+  auto layer = document["layers"][0];
+  layer["method"] = "projected-texture";
+  layer["texture"] = "builtin:no-such-shape";
+  layer["region"] = {{"kind", "faces"}, {"faces", {1, 2, 27648, 90000}}};
+  auto second = layer;
+  second["texture"] = "gone.png";
+  second["region"] = {{"kind", "component"}, {"component", 50}};
+  document["layers"] = {layer, second};
+  std::ofstream(folder / "bad.glint.json") << document.dump(2);
+  const std::string bad_mesh = glint::test::test_data_path("bad/nan.off").string();
+
+  CliRun r = run("check " + (folder / "bear.off").string() + " "
+                 + (folder / "good.glint.json").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["ok"].get<bool>());
+  EXPECT_EQ(j["files"][0]["faces"], 27648);
+  EXPECT_TRUE(j["files"][1]["errors"].empty()) << j.dump(1);
+
+  r = run("check " + bad_mesh + " " + (folder / "bad.glint.json").string() + " "
+          + (folder / "bear.off").string() + " --json");
+  EXPECT_EQ(r.status, 1);
+  j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["ok"].get<bool>());
+  ASSERT_EQ(j["files"].size(), 3u);
+  EXPECT_FALSE(j["files"][0]["ok"].get<bool>());
+  EXPECT_NE(j["files"][0]["errors"][0].get<std::string>().find("nan.off: line"), std::string::npos);
+  const auto& doc = j["files"][1];
+  ASSERT_EQ(doc["errors"].size(), 2u) << doc.dump(1);
+  EXPECT_EQ(doc["errors"][0].get<std::string>().rfind("/layers/0/texture: no built-in texture", 0),
+            0u);
+  EXPECT_EQ(doc["errors"][1].get<std::string>().rfind("/layers/1/texture: ", 0), 0u);
+  EXPECT_NE(doc["errors"][1].get<std::string>().find("gone.png: no such file"), std::string::npos);
+  ASSERT_EQ(doc["warnings"].size(), 2u) << doc.dump(1);
+  EXPECT_EQ(doc["warnings"][0].get<std::string>().rfind("/layers/0/region/faces: 2 of 4 faces", 0),
+            0u);
+  EXPECT_EQ(doc["warnings"][1].get<std::string>().rfind("/layers/1/region/component: part 51", 0),
+            0u);
+  EXPECT_TRUE(j["files"][2]["ok"].get<bool>());  // the files after a bad one are still checked
+  std::filesystem::remove_all(folder);
+}
+
 TEST(Cli, HelpDescribesEveryCommand) {
   const CliRun r = run("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* c : {"info", "curvature", "probe"})
+  for (const char* c : {"check", "info", "curvature", "probe"})
     EXPECT_NE(r.out.find(c), std::string::npos);
   EXPECT_EQ(run("probe --help").status, 0);
 }

@@ -6,6 +6,7 @@
 #include <QElapsedTimer>
 #include <QThreadPool>
 
+#include "glint/geometry/document_check.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/sha256.hpp"
 #include "glint/geometry/sidecar.hpp"
@@ -105,6 +106,12 @@ std::unique_ptr<LoadedModel> MeshLoader::load(
     model->report.warnings.push_back(
         sidecar.filename().string()
         + ": saved for a different version of this model; regions may not match");
+  if (highlights)
+    for (const DocumentWarning& w :
+         check_document_fits_model(*highlights, model->surface->mesh().face_count(),
+                                   model->surface->topology().component_count))
+      model->report.warnings.push_back(sidecar.filename().string() + ": " + w.pointer + ": "
+                                       + w.reason);
   model->highlights = std::move(highlights);
   report("Ready", 1.0);
   return model;
