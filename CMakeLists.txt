@@ -12,6 +12,7 @@ endif()
 
 option(GLINT_BUILD_TESTS "Build the test suite" ON)
 option(GLINT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GLINT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in the CI presets)" OFF)
 option(GLINT_FUZZ "Build the fuzz harnesses for libFuzzer (clang); see docs/fuzzing.md" OFF)
 option(GLINT_CORE_ONLY "Build only the geometry core, the CLI and their unit tests" OFF)
 set(GLINT_SANITIZERS "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")

@@ -4,6 +4,9 @@ function(glint_target_defaults target)
                                            -Wno-sign-conversion)
   # Nothing reads errno after maths calls; without it sqrt compiles to one instruction.
   target_compile_options(${target} PRIVATE -fno-math-errno)
+  if(GLINT_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   if(GLINT_FUZZ)
     # Coverage instrumentation for libFuzzer in every target, so it sees the parsers' branches.
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)

@@ -798,6 +798,32 @@ class StudioTest : public QObject {
 
   // A layer whose region holds no lit point says so in the layer list and the status bar, and
   // stays selectable; it recovers when the light reaches its region.
+  // The outline in the viewport is as wide as its setting, and stays so through F.
+  void outlineWidthFollowsTheSettingThroughFrameAll() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    auto red_pixels = [&](float width) {
+      SilhouetteStyle style;
+      style.color = {1.f, 0.f, 0.f};
+      style.width = width;
+      f.viewport().scene().set_silhouettes(style);
+      const QImage image = f.grab();
+      std::size_t n = 0;
+      for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+          const QColor c = image.pixelColor(x, y);
+          n += c.red() > 200 && c.green() < 50 && c.blue() < 50;
+        }
+      return double(n);
+    };
+    const double one = red_pixels(1.f), two = red_pixels(2.f);
+    QVERIFY2(two > 1.7 * one, qPrintable(QString("%1 → %2").arg(one).arg(two)));
+    f.viewport().frame_all();
+    const double framed = red_pixels(2.f);
+    QVERIFY2(std::abs(framed - two) < 0.05 * two,
+             qPrintable(QString("%1 before F, %2 after").arg(two).arg(framed)));
+  }
+
   // Values the sidecar reader cannot judge alone are named on open, with their fallback: an
   // unknown built-in texture, a missing PNG, region faces and a part beyond the model's.
   void documentProblemsAreNamedOnOpen() {

@@ -24,7 +24,7 @@ namespace glint {
 enum class CurvatureEstimator {
   ClippedEdges,  // eq. 11: |e ∩ B|
   WholeEdges,    // eq. 12: |e|, cheaper
-  SmoothBall,    // eq. 11 with |e ∩ B| replaced by ∫_e w, w = (1 − d²/r²)², d the distance to v
+  SmoothBall,    // eq. 11, each edge weighted by ∫ (1 − d²/r²)² along it
 };
 
 struct CurvatureOptions {
