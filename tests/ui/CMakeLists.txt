@@ -33,6 +33,7 @@ set(glint_ui_test_functions
   saveAfterTheTexturesFolderVanishedWritesEveryTexture
   aFailedSaveKeepsTheDocumentAndThePreviousSet
   sameDocumentLightAndCameraGiveTheSamePicture
+  gizmoAndTextureShowTheSameProjector
   outlineWidthFollowsTheSettingThroughFrameAll
   documentProblemsAreNamedOnOpen
   layerWithNoLitPointSaysSo

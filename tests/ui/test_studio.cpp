@@ -798,6 +798,75 @@ class StudioTest : public QObject {
 
   // A layer whose region holds no lit point says so in the layer list and the status bar, and
   // stays selectable; it recovers when the light reaches its region.
+  // The gizmo and the texture show the same projector: after the light moves, after an orbit and
+  // after offsets, the texture's footprint lies inside the gizmo's rectangle and fills much of
+  // it (a rounded square fills most of its projector).
+  void gizmoAndTextureShowTheSameProjector() {
+    StudioFixture f;
+    QVERIFY(f.open(std::filesystem::path(GLINT_MODELS_DIR) / "cgal/cow.off"));
+    f.document().edit_layer(0, "Square",
+                            [](HighlightLayer& l) { l.texture = "builtin:rounded-square"; });
+    f.mark_layer(0);
+    auto check = [&](const char* step) {
+      const QImage frame = f.grab().convertToFormat(QImage::Format_RGB32);
+      const auto& gizmo = f.viewport().projector_gizmo();
+      QVERIFY2(gizmo && gizmo->valid, step);
+      const double ratio = f.viewport().pixel_ratio();
+      // Distance outside the quad (≤ 0 inside), in logical pixels, whatever its winding.
+      const auto& q = gizmo->corners;
+      auto cross = [](glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; };
+      const float winding = cross(q[1] - q[0], q[2] - q[1]) > 0.f ? 1.f : -1.f;
+      auto outside = [&](glm::vec2 p) {
+        float worst = -1e9f;
+        for (int k = 0; k < 4; ++k) {
+          const glm::vec2 a = q[k], b = q[(k + 1) % 4];
+          worst = std::max(worst, -winding * cross(b - a, p - a) / glm::length(b - a));
+        }
+        return worst;
+      };
+      std::size_t inside = 0, total = 0;
+      for (int y = 0; y < frame.height(); ++y) {
+        const auto* row = reinterpret_cast<const QRgb*>(frame.constScanLine(y));
+        for (int x = 0; x < frame.width(); ++x) {
+          const QRgb c = row[x];
+          if (!(qGreen(c) > 150 && qRed(c) < 110 && qBlue(c) < 110)) continue;
+          ++total;
+          const glm::vec2 p(float((x + 0.5) / ratio), float((y + 0.5) / ratio));
+          inside += outside(p) <= 2.f;
+        }
+      }
+      const glm::vec2 d1 = gizmo->corners[1] - gizmo->corners[0];
+      const glm::vec2 d2 = gizmo->corners[3] - gizmo->corners[0];
+      const double area = std::abs(double(d1.x * d2.y - d1.y * d2.x)) * ratio * ratio;
+      QVERIFY2(double(total) > 0.25 * area,
+               qPrintable(
+                   QString("%1: %2 texture pixels, gizmo %3 px²").arg(step).arg(total).arg(area)));
+      QVERIFY2(double(inside) >= 0.98 * double(total),
+               qPrintable(QString("%1: %2 of %3 texture pixels outside the gizmo")
+                              .arg(step)
+                              .arg(total - inside)
+                              .arg(total)));
+    };
+    check("opened");
+    f.document().edit("Light", [](HighlightDocument& d) {
+      d.light = Light::directional({-0.6f, 0.5f, 0.8f});
+    });
+    check("light moved");
+    const QPointF c(f.viewport().width() / 2.0, f.viewport().height() / 2.0);
+    drag(&f.viewport(), c, c + QPointF(40, 15), Qt::MiddleButton);
+    check("orbited");
+    f.document().edit_layer(0, "Offsets", [](HighlightLayer& l) {
+      l.offsets.translate_u = 0.3f;
+      l.offsets.translate_v = -0.2f;
+      l.offsets.rotation = 0.6f;
+      l.offsets.scale_u = 1.4f;
+      l.offsets.scale_v = 0.8f;
+    });
+    check("offsets");
+    drag(&f.viewport(), c + QPointF(40, 15), c + QPointF(-30, 0), Qt::MiddleButton);
+    check("offsets, orbited");
+  }
+
   // The outline in the viewport is as wide as its setting, and stays so through F.
   void outlineWidthFollowsTheSettingThroughFrameAll() {
     StudioFixture f;
