@@ -1,5 +1,7 @@
 #include "main_window.hpp"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -35,13 +37,13 @@ namespace glint::ui {
 namespace {
 
 constexpr int kMaxRecent = 10;
-const QStringList kModelSuffixes{"obj", "off", "ply", "stl"};
-
 bool is_sidecar_name(const QString& file) {
   return file.endsWith(".glint.json", Qt::CaseInsensitive);
 }
 bool is_model_name(const QString& file) {
-  return kModelSuffixes.contains(QFileInfo(file).suffix().toLower());
+  for (const std::string& ext : mesh_file_extensions())
+    if (file.endsWith(QString::fromStdString(ext), Qt::CaseInsensitive)) return true;
+  return false;
 }
 
 // A new model's document: one highlight, ready to drag.
@@ -77,10 +79,10 @@ MainWindow::MainWindow() {
   fps_label_ = new QLabel(this);
   stage_label_ = new QLabel(this);
   iou_label_ = new QLabel(this);
+  problems_label_ = new QLabel(this);
   model_label_ = new QLabel(this);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1000);
-  progress_->setMaximumWidth(220);
   progress_->setTextVisible(true);
   progress_->hide();
   cancel_ = new QToolButton(this);
@@ -89,6 +91,8 @@ MainWindow::MainWindow() {
   statusBar()->addWidget(model_label_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
+  statusBar()->addPermanentWidget(problems_label_);
+  problems_label_->hide();
   statusBar()->addPermanentWidget(iou_label_);
   statusBar()->addPermanentWidget(stage_label_);
   statusBar()->addPermanentWidget(fps_label_);
@@ -102,6 +106,9 @@ MainWindow::MainWindow() {
     cancel_->show();
     progress_->setValue(int(fraction * 1000));
     progress_->setFormat(stage + "  %p%");
+    // Wide enough for the stage's whole text at 100 %, never clipped.
+    const int needed = progress_->fontMetrics().horizontalAdvance(stage + "  100%") + 32;
+    progress_->setMinimumWidth(std::max(progress_->minimumWidth(), needed));
   });
   connect(&loader_, &MeshLoader::loaded, this, &MainWindow::model_loaded);
   connect(&loader_, &MeshLoader::failed, this, &MainWindow::load_failed);
@@ -369,11 +376,25 @@ bool MainWindow::confirm_discard() {
   return true;
 }
 
+// The Open dialog's filters: every mesh format Glint reads, in either case (file names on Linux
+// are case-sensitive, Glint's readers are not), and highlight documents.
+QString MainWindow::open_filters() {
+  QStringList meshes;
+  for (const std::string& ext : mesh_file_extensions()) {
+    const QString e = QString::fromStdString(ext);
+    meshes << "*" + e << "*" + e.toUpper();
+  }
+  const QString documents = "*.glint.json *.GLINT.JSON";
+  return QObject::tr(
+             "Characters and documents (%1 %2);;Meshes (%1);;Highlight documents (%2);;"
+             "All files (*)")
+      .arg(meshes.join(' '), documents);
+}
+
 void MainWindow::open_dialog() {
   QSettings settings;
   const QString f = QFileDialog::getOpenFileName(
-      this, tr("Open Character"), settings.value("paths/open").toString(),
-      tr("Characters and documents (*.obj *.off *.ply *.stl *.glint.json);;All files (*)"));
+      this, tr("Open Character"), settings.value("paths/open").toString(), open_filters());
   if (f.isEmpty()) return;
   settings.setValue("paths/open", QFileInfo(f).absolutePath());
   open(std::filesystem::path(f.toStdString()));
@@ -454,6 +475,12 @@ void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {
                    .arg(problem));
   else if (!warnings.isEmpty())
     statusBar()->showMessage(warnings.join("; "), 8000);
+  // The status message gives way to the next one; the count stays until another document opens.
+  problems_label_->setVisible(!warnings.isEmpty());
+  problems_label_->setText(warnings.size() == 1
+                               ? tr("⚠ 1 problem in the files")
+                               : tr("⚠ %1 problems in the files").arg(warnings.size()));
+  problems_label_->setToolTip(warnings.join("\n"));
   Q_EMIT document_ready();
 }
 

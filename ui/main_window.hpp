@@ -55,6 +55,11 @@ class MainWindow : public QMainWindow {
   PropertiesPanel* properties_panel() const { return properties_; }
   TexturePainter* painter() const { return painter_; }
   TextureLibraryPanel* texture_library() const { return library_; }
+  QProgressBar* progress_bar() const { return progress_; }
+  // "N problems" in the status bar while the open document has any; the tooltip lists them.
+  QLabel* problems_label() const { return problems_label_; }
+  // The Open dialog's filters: every format Glint reads, in either case.
+  static QString open_filters();
   void set_compare(bool on);
   void show_painter();
   void set_tool(Tool tool);
@@ -110,6 +115,7 @@ class MainWindow : public QMainWindow {
   QAction* perspective_action_ = nullptr;
   std::map<Tool, QAction*> tool_actions_;
   QLabel *fps_label_, *stage_label_, *iou_label_, *model_label_;
+  QLabel* problems_label_;  // what the open document's files got wrong, until the next open
   QProgressBar* progress_;
   QToolButton* cancel_;
   std::function<void(const QString&, const QString&)> error_sink_;

@@ -35,6 +35,9 @@ set(glint_ui_test_functions
   sameDocumentLightAndCameraGiveTheSamePicture
   gizmoAndTextureShowTheSameProjector
   outlineWidthFollowsTheSettingThroughFrameAll
+  openingADocumentKeepsTheWindowSize
+  texturesPanelFollowsTheCurrentLayer
+  openDialogListsEveryFormatAndProgressFits
   documentProblemsAreNamedOnOpen
   layerWithNoLitPointSaysSo
   recentFilesAreCanonicalAbsolutePaths

@@ -9,9 +9,11 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
 #include <QProcess>
+#include <QProgressBar>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStandardPaths>
@@ -867,6 +869,60 @@ class StudioTest : public QObject {
     check("offsets, orbited");
   }
 
+  // The Textures panel shows the current layer's texture, in every document.
+  void texturesPanelFollowsTheCurrentLayer() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    QListWidget* list = f.window().texture_library()->list();
+    auto selected = [&] {
+      return list->currentItem() ? list->currentItem()->data(Qt::UserRole).toString() : QString();
+    };
+    QCOMPARE(selected(), QString::fromStdString(f.document().highlights().layers[0].texture));
+    f.document().edit_layer(0, "Cross", [](HighlightLayer& l) { l.texture = "builtin:cross"; });
+    QCOMPARE(selected(), QString("builtin:cross"));
+    QVERIFY(f.open(std::filesystem::path(GLINT_MODELS_DIR) / "cgal/cow.off",
+                   dir() / "cow-textures.glint.json"));
+    QCOMPARE(selected(), QString::fromStdString(f.document().highlights().layers[0].texture));
+    QVERIFY(selected() != "builtin:cross");
+  }
+
+  // The Open dialog lists every format Glint reads, in either case; the progress text is never
+  // clipped.
+  void openDialogListsEveryFormatAndProgressFits() {
+    const QString filters = ui::MainWindow::open_filters();
+    for (const std::string& ext : mesh_file_extensions()) {
+      const QString e = QString::fromStdString(ext);
+      QVERIFY2(filters.contains("*" + e + " ") || filters.contains("*" + e + ")"), qPrintable(e));
+      QVERIFY2(filters.contains("*" + e.toUpper()), qPrintable(e));
+    }
+    QVERIFY(filters.contains("*.glint.json"));
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    QProgressBar* bar = f.window().progress_bar();
+    Q_EMIT f.window().loader().progress("Reading the highlight document", 1.0);
+    QVERIFY(bar->minimumWidth()
+            >= bar->fontMetrics().horizontalAdvance("Reading the highlight document  100%"));
+  }
+
+  // Opening a document never grows the window: 1440 × 900 stays 1440 × 900 (it grew to 972
+  // while the properties showed both method groups for a moment), and so does --screenshot.
+  void openingADocumentKeepsTheWindowSize() {
+    StudioFixture f;
+    QCOMPARE(f.window().size(), QSize(1440, 900));
+    QVERIFY(open_bear(f));
+    QCOMPARE(f.window().size(), QSize(1440, 900));
+    f.document().edit_layer(0, "Halfway",
+                            [](HighlightLayer& l) { l.method = HighlightMethod::HalfwayVector; });
+    QApplication::processEvents();
+    QCOMPARE(f.window().size(), QSize(1440, 900));
+    const QString shot = QString::fromStdString((dir() / "shot.png").string());
+    QProcess studio;
+    studio.start(GLINT_STUDIO, {"--screenshot", shot, QString::fromStdString(kBear.string())});
+    QVERIFY(studio.waitForFinished(120000));
+    QCOMPARE(studio.exitCode(), 0);
+    QCOMPARE(QImage(shot).size(), QSize(1440, 900));
+  }
+
   // The outline in the viewport is as wide as its setting, and stays so through F.
   void outlineWidthFollowsTheSettingThroughFrameAll() {
     StudioFixture f;
@@ -911,7 +967,10 @@ class StudioTest : public QObject {
     save_sidecar(d, sidecar_path_for(model));
     StudioFixture f;
     QVERIFY2(f.open(sidecar_path_for(model)), qPrintable(f.error_text.value_or("")));
-    const QString message = f.window().statusBar()->currentMessage();
+    QVERIFY(f.window().problems_label()->isVisible());
+    QVERIFY2(f.window().problems_label()->text().contains("4 problems"),
+             qPrintable(f.window().problems_label()->text()));
+    const QString message = f.window().problems_label()->toolTip();
     for (const char* expected :
          {"/layers/0/region/faces: 2 of 4 faces are beyond the model's 27648",
           "/layers/1/region/component: part 51 does not exist", "no built-in texture",

@@ -200,6 +200,14 @@ void PropertiesPanel::set_texture(const std::string& id) {
 
 void PropertiesPanel::refresh() {
   const HighlightLayer* l = document_.layer(document_.current_layer());
+  // The group to hide goes first and the body shows last: a moment with both method groups
+  // shown asks the window for their sum, and a window grown for it stays grown.
+  const bool projected = l && l->method == HighlightMethod::ProjectedTexture;
+  const bool halfway = l && l->method == HighlightMethod::HalfwayVector;
+  if (!projected) projector_->setVisible(false);
+  if (!halfway) halfway_->setVisible(false);
+  projector_->setVisible(projected);
+  halfway_->setVisible(halfway);
   empty_->setVisible(!l);
   body_->setVisible(l != nullptr);
   if (!l) return;
@@ -230,8 +238,6 @@ void PropertiesPanel::refresh() {
       break;
   }
   region_->setText(region);
-  projector_->setVisible(l->method == HighlightMethod::ProjectedTexture);
-  halfway_->setVisible(l->method == HighlightMethod::HalfwayVector);
 }
 
 }  // namespace glint::ui

@@ -8,6 +8,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 #include "glint/geometry/error.hpp"
@@ -80,6 +81,24 @@ TextureLibraryPanel::TextureLibraryPanel(StudioDocument& document, QWidget* pare
       delete list_->takeItem(builtin_count_);
     refresh_document_textures();
   });
+  connect(&document_, &StudioDocument::changed, this, &TextureLibraryPanel::select_current);
+  connect(&document_, &StudioDocument::current_layer_changed, this,
+          &TextureLibraryPanel::select_current);
+}
+
+void TextureLibraryPanel::select_current() {
+  const HighlightLayer* l = document_.layer(document_.current_layer());
+  const QString id = l && l->method == HighlightMethod::ProjectedTexture
+                         ? QString::fromStdString(l->texture)
+                         : QString();
+  const QSignalBlocker block(list_);
+  for (int i = 0; i < list_->count(); ++i)
+    if (!id.isEmpty() && list_->item(i)->data(Qt::UserRole).toString() == id) {
+      list_->setCurrentItem(list_->item(i));
+      return;
+    }
+  list_->clearSelection();
+  list_->setCurrentItem(nullptr);
 }
 
 void TextureLibraryPanel::refresh_document_textures() {

@@ -35,6 +35,9 @@ class TextureLibraryPanel : public QWidget {
   void refresh_document_textures();
   void refresh_thumbnail(const QString& id);
   void assign(const QString& id);
+  // The current layer's texture is the selected item (none without a layer), so a new document
+  // never shows the previous one's choice.
+  void select_current();
 
   StudioDocument& document_;
   QListWidget* list_;

@@ -32,6 +32,11 @@ const char* to_string(MeshFormat format) {
   return "?";
 }
 
+const std::vector<std::string>& mesh_file_extensions() {
+  static const std::vector<std::string> extensions{".obj", ".off", ".ply", ".stl"};
+  return extensions;
+}
+
 MeshFormat mesh_format_for(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),

@@ -18,6 +18,8 @@ namespace glint {
 enum class MeshFormat { Obj, Off, Ply, Stl };
 
 const char* to_string(MeshFormat format);
+// The extensions Glint reads meshes from, lower case with the dot (matched in any case).
+const std::vector<std::string>& mesh_file_extensions();
 // The format for a file name's extension (case-insensitive); throws InputError when unknown.
 MeshFormat mesh_format_for(const std::filesystem::path& file);
 
