@@ -36,8 +36,9 @@ glint_fuzz_target(sidecar SOURCE fuzz_sidecar.cpp REPLAY ${sidecar_replay})
 # Texture import. image.cpp needs only libpng, so it is compiled in here: the harness builds in
 # core-only configurations (the fuzz and sanitizer presets) that have no VTK renderer.
 find_package(PNG REQUIRED)
+file(GLOB png_replay CONFIGURE_DEPENDS ${glint_data}/repro/*.png)
 glint_fuzz_target(png SOURCE fuzz_png.cpp
                   SOURCES ${PROJECT_SOURCE_DIR}/core/render/src/image.cpp
                   LIBRARIES PNG::PNG
-                  REPLAY ${PROJECT_SOURCE_DIR}/resources/textures)
+                  REPLAY ${PROJECT_SOURCE_DIR}/resources/textures ${png_replay})
 target_include_directories(fuzz_png PRIVATE ${PROJECT_SOURCE_DIR}/core/render/include)

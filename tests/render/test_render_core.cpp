@@ -174,9 +174,30 @@ TEST(Png, BadFilesGiveReasons) {
   write_png(make_builtin_texture("star", 64), good);
   std::ifstream in(good, std::ios::binary);
   const std::string bytes{std::istreambuf_iterator<char>(in), {}};
-  EXPECT_NE(
-      reason_reading(write_bytes("cut.png", bytes.substr(0, bytes.size() / 2))).find("corrupt PNG"),
-      std::string::npos);
+  EXPECT_NE(reason_reading(write_bytes("cut.png", bytes.substr(0, bytes.size() / 2)))
+                .find("truncated PNG: chunk 'IDAT' claims"),
+            std::string::npos);
+  // Found by tests/fuzz: a 41-byte file whose text chunk claims 2 GB made libpng
+  // allocate it.
+  EXPECT_NE(reason_reading(std::filesystem::path(GLINT_TEST_DATA_DIR)
+                           / "repro/fuzz_png_text_chunk_claims_2gb.png")
+                .find("byte 33: truncated PNG: chunk 'zTXt' claims 2097152059 bytes"),
+            std::string::npos);
+}
+
+// Text chunks are dropped before libpng reads the file; the pixels are the same.
+TEST(Png, TextChunksDoNotChangeThePixels) {
+  const Image star = make_builtin_texture("star", 32);
+  const auto file = std::filesystem::temp_directory_path() / "glint-text-chunks.png";
+  write_png(star, file);
+  std::ifstream in(file, std::ios::binary);
+  std::string bytes{std::istreambuf_iterator<char>(in), {}};
+  // A tEXt chunk after IHDR (8 + 25 bytes); its CRC is not checked once it is dropped.
+  const std::string text = std::string("\0\0\0\x0btEXtComment\0Hi", 19) + std::string(4, '\0');
+  bytes.insert(33, text);
+  const Image back = decode_png(bytes, "with-text.png");
+  EXPECT_EQ(back.rgba, star.rgba);
+  std::filesystem::remove(file);
 }
 
 TEST(BuiltinTextures, EveryShapeIsCrispAndCentred) {

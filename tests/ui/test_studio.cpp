@@ -21,6 +21,7 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolBar>
 #include <QUrl>
 #include <QVBoxLayout>
 #include <glm/geometric.hpp>
@@ -306,6 +307,32 @@ class StudioTest : public QObject {
     painter->undo_stack()->undo();
     painter->undo_stack()->undo();
     QCOMPARE(differing_pixels(*f.document().textures().find(id), painted), std::size_t(0));
+  }
+
+  // After a stroke the painter's toolbar keeps every action on it: Undo stays "Undo" (the
+  // step's name goes in the tooltip) instead of growing and pushing Clear into the overflow.
+  void painterToolbarKeepsClearAfterAStroke() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.window().show_painter();
+    QApplication::processEvents();
+    ui::TexturePainter* painter = f.window().painter();
+    ui::TextureCanvas* canvas = painter->canvas();
+    const QRectF r = canvas->image_rect();
+    drag(canvas, r.center(), r.center() + QPointF(r.width() * 0.2, 0));
+    QApplication::processEvents();
+    auto* bar = painter->findChild<QToolBar*>();
+    QVERIFY(bar);
+    bool undo_found = false;
+    for (QAction* a : bar->actions()) {
+      if (a->isSeparator()) continue;
+      QWidget* w = bar->widgetForAction(a);
+      QVERIFY2(w && w->isVisible() && bar->rect().contains(w->geometry()), qPrintable(a->text()));
+      if (a->text() != "Undo") continue;
+      undo_found = true;
+      QVERIFY2(a->isEnabled() && a->toolTip().contains("Brush Stroke"), qPrintable(a->toolTip()));
+    }
+    QVERIFY(undo_found);
   }
 
   void paintingOnTheModelLandsInTheTextureThroughTheProjector() {

@@ -44,8 +44,24 @@ TexturePainter::TexturePainter(StudioDocument& document, QWidget* parent)
   new_action->setToolTip(tr("A new blank texture for the current layer"));
   bar->addAction(tr("Export PNG…"), this, &TexturePainter::export_dialog);
   bar->addSeparator();
-  QAction* undo = undo_.createUndoAction(this, tr("Undo"));
-  QAction* redo = undo_.createRedoAction(this, tr("Redo"));
+  // Short, fixed labels: the step's name ("Undo Brush Stroke") goes in the tooltip, so the
+  // toolbar keeps its width and Fill and Clear stay on it.
+  auto* undo = new QAction(tr("Undo"), this);
+  auto* redo = new QAction(tr("Redo"), this);
+  undo->setEnabled(false);
+  redo->setEnabled(false);
+  connect(undo, &QAction::triggered, &undo_, &QUndoStack::undo);
+  connect(redo, &QAction::triggered, &undo_, &QUndoStack::redo);
+  connect(&undo_, &QUndoStack::canUndoChanged, undo, &QAction::setEnabled);
+  connect(&undo_, &QUndoStack::canRedoChanged, redo, &QAction::setEnabled);
+  connect(&undo_, &QUndoStack::undoTextChanged, undo, [undo](const QString& text) {
+    undo->setToolTip(text.isEmpty() ? QObject::tr("Undo the last stroke in the painter")
+                                    : QObject::tr("Undo %1").arg(text));
+  });
+  connect(&undo_, &QUndoStack::redoTextChanged, redo, [redo](const QString& text) {
+    redo->setToolTip(text.isEmpty() ? QObject::tr("Redo the stroke in the painter")
+                                    : QObject::tr("Redo %1").arg(text));
+  });
   undo->setToolTip(tr("Undo the last stroke in the painter"));
   redo->setToolTip(tr("Redo the stroke in the painter"));
   bar->addAction(undo);
@@ -202,7 +218,7 @@ void TexturePainter::new_texture(int size) {
 void TexturePainter::new_texture_dialog() {
   if (!document_.layer(document_.current_layer())) return;
   bool ok = false;
-  const QStringList sizes{"64", "128", "256", "512", "1024"};
+  const QStringList sizes{"64", "128", "256", "512", "1024", "2048", "4096"};
   const QString chosen = QInputDialog::getItem(this, tr("New Texture"),
                                                tr("Size (pixels, square):"), sizes, 2, false, &ok);
   if (ok) new_texture(chosen.toInt());

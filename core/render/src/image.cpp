@@ -1,5 +1,6 @@
 #include "glint/render/image.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <fstream>
@@ -48,6 +49,36 @@ void check_png_header(const std::string& name, std::string_view bytes) {
                          + " pixels; sides must be between 1 and " + std::to_string(kMaxImageSide));
 }
 
+// The chunks libpng is given: every chunk's length checked against the bytes that follow, and
+// only those that decide the pixels (image data, palette, transparency, colour space). Text
+// and profile chunks are dropped unread: their compressed payloads are what a small file can
+// inflate without bound, and a length beyond the file made libpng allocate it whole.
+std::string pixel_chunks(const std::string& name, std::string_view bytes) {
+  static constexpr std::array<const char*, 9> kKept = {"IHDR", "PLTE", "tRNS", "gAMA", "cHRM",
+                                                       "sRGB", "sBIT", "IDAT", "IEND"};
+  std::string kept(bytes.substr(0, 8));
+  std::size_t at = 8;
+  while (at < bytes.size()) {
+    if (bytes.size() - at < 8)
+      throw InputError(name, "byte " + std::to_string(at), "truncated PNG: a chunk is cut off");
+    const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + at);
+    const std::uint32_t length = big_endian(p);
+    const std::string type(bytes.substr(at + 4, 4));
+    const std::size_t after = bytes.size() - at - 8;  // its data and CRC must fit here
+    if (after < 4 || length > after - 4)
+      throw InputError(name, "byte " + std::to_string(at),
+                       "truncated PNG: chunk '" + type + "' claims " + std::to_string(length)
+                           + " bytes, the file holds " + std::to_string(after)
+                           + " after its header");
+    if (std::find_if(kKept.begin(), kKept.end(), [&](const char* k) { return type == k; })
+        != kKept.end())
+      kept.append(bytes.substr(at, 12 + std::size_t(length)));
+    at += 12 + std::size_t(length);
+    if (type == "IEND") break;
+  }
+  return kept;
+}
+
 }  // namespace
 
 Image read_png(const std::filesystem::path& file) {
@@ -67,8 +98,9 @@ Image read_png(const std::filesystem::path& file) {
   return decode_png(bytes, name);
 }
 
-Image decode_png(std::string_view bytes, const std::string& name) {
-  check_png_header(name, bytes);
+Image decode_png(std::string_view file_bytes, const std::string& name) {
+  check_png_header(name, file_bytes);
+  const std::string bytes = pixel_chunks(name, file_bytes);
 
   // libpng's simplified API reports every problem through png_image::message, without longjmp.
   png_image png{};
