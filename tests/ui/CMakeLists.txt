@@ -19,7 +19,6 @@ set(glint_ui_test_functions
   numericFieldsEditTheSameValues
   brokenFilesShowTheReasonAndKeepTheDocument
   paintingInThePainterChangesTheTextureWithItsOwnUndo
-  painterToolbarKeepsClearAfterAStroke
   paintingOnTheModelLandsInTheTextureThroughTheProjector
   layersOnDifferentPartsWithRegions
   saveQuitReopenFindsEverything

@@ -290,6 +290,21 @@ class StudioTest : public QObject {
     QVERIFY2(differing_pixels(painted, builtin) > 800,
              qPrintable(QString::number(differing_pixels(painted, builtin))));
     QVERIFY(f.document().textures().unsaved(id));
+    // The toolbar keeps every action on it after a stroke: Undo stays "Undo" (the step's name
+    // goes in the tooltip) instead of growing and pushing Clear into the overflow.
+    QApplication::processEvents();
+    auto* bar = painter->findChild<QToolBar*>();
+    QVERIFY(bar);
+    bool undo_found = false;
+    for (QAction* a : bar->actions()) {
+      if (a->isSeparator()) continue;
+      QWidget* w = bar->widgetForAction(a);
+      QVERIFY2(w && w->isVisible() && bar->rect().contains(w->geometry()), qPrintable(a->text()));
+      if (a->text() != "Undo") continue;
+      undo_found = true;
+      QVERIFY2(a->isEnabled() && a->toolTip().contains("Brush Stroke"), qPrintable(a->toolTip()));
+    }
+    QVERIFY(undo_found);
     // The library lists the new texture after the built-ins, by its file name.
     QListWidget* library = f.window().texture_library()->list();
     QCOMPARE(library->count(), int(builtin_texture_names().size()) + 1);
@@ -307,32 +322,6 @@ class StudioTest : public QObject {
     painter->undo_stack()->undo();
     painter->undo_stack()->undo();
     QCOMPARE(differing_pixels(*f.document().textures().find(id), painted), std::size_t(0));
-  }
-
-  // After a stroke the painter's toolbar keeps every action on it: Undo stays "Undo" (the
-  // step's name goes in the tooltip) instead of growing and pushing Clear into the overflow.
-  void painterToolbarKeepsClearAfterAStroke() {
-    StudioFixture f;
-    QVERIFY(open_bear(f));
-    f.window().show_painter();
-    QApplication::processEvents();
-    ui::TexturePainter* painter = f.window().painter();
-    ui::TextureCanvas* canvas = painter->canvas();
-    const QRectF r = canvas->image_rect();
-    drag(canvas, r.center(), r.center() + QPointF(r.width() * 0.2, 0));
-    QApplication::processEvents();
-    auto* bar = painter->findChild<QToolBar*>();
-    QVERIFY(bar);
-    bool undo_found = false;
-    for (QAction* a : bar->actions()) {
-      if (a->isSeparator()) continue;
-      QWidget* w = bar->widgetForAction(a);
-      QVERIFY2(w && w->isVisible() && bar->rect().contains(w->geometry()), qPrintable(a->text()));
-      if (a->text() != "Undo") continue;
-      undo_found = true;
-      QVERIFY2(a->isEnabled() && a->toolTip().contains("Brush Stroke"), qPrintable(a->toolTip()));
-    }
-    QVERIFY(undo_found);
   }
 
   void paintingOnTheModelLandsInTheTextureThroughTheProjector() {
