@@ -158,7 +158,9 @@ void MainWindow::build_docks() {
   properties_ = new PropertiesPanel(document_, this);
   scene_ = new ScenePanel(document_, this);
   library_ = new TextureLibraryPanel(document_, this);
-  painter_ = new TexturePainter(document_, this);
+  painter_ = new TexturePainter(document_, brush_, this);
+  connect(viewport_, &StudioViewport::brush_changed, painter_,
+          &TexturePainter::sync_brush_controls);
   QDockWidget* layers = dock(tr("Layers"), "LayersDock", layers_, Qt::LeftDockWidgetArea);
   QDockWidget* library = dock(tr("Textures"), "TexturesDock", library_, Qt::LeftDockWidgetArea);
   QDockWidget* properties =
@@ -309,10 +311,14 @@ void MainWindow::build_actions() {
   bar->addSeparator();
   bar->addAction(compare_action_);
   tools->addSeparator();
-  tools->addAction(tr("Smaller Brush"), QKeySequence(Qt::Key_BracketLeft), this,
-                   [this] { brush_.model_radius = std::max(2.f, brush_.model_radius / 1.2f); });
-  tools->addAction(tr("Larger Brush"), QKeySequence(Qt::Key_BracketRight), this,
-                   [this] { brush_.model_radius = std::min(400.f, brush_.model_radius * 1.2f); });
+  tools->addAction(tr("Smaller Brush"), QKeySequence(Qt::Key_BracketLeft), this, [this] {
+    brush_.radius = std::max(2.f, brush_.radius / 1.2f);
+    brush_resized();
+  });
+  tools->addAction(tr("Larger Brush"), QKeySequence(Qt::Key_BracketRight), this, [this] {
+    brush_.radius = std::min(400.f, brush_.radius * 1.2f);
+    brush_resized();
+  });
   tools->addAction(tr("Texture &Painter"), QKeySequence(Qt::CTRL | Qt::Key_P), this,
                    &MainWindow::show_painter);
 
@@ -335,6 +341,11 @@ void MainWindow::set_compare(bool on) {
   if (on) compare_->measure();
   iou_label_->setVisible(on && compare_->last().has_value());
   (on ? compare_->projected() : viewport_)->update();
+}
+
+void MainWindow::brush_resized() {
+  painter_->sync_brush_controls();
+  viewport_->refresh_brush();
 }
 
 void MainWindow::show_painter() {

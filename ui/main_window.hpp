@@ -79,6 +79,8 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
 
  private:
+  // After [ or ]: the painter's Size field and the circle on the model show the new size.
+  void brush_resized();
   void build_actions();
   void build_docks();
   void restore_settings();

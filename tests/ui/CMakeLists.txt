@@ -19,6 +19,7 @@ set(glint_ui_test_functions
   numericFieldsEditTheSameValues
   brokenFilesShowTheReasonAndKeepTheDocument
   paintingInThePainterChangesTheTextureWithItsOwnUndo
+  oneBrushSizeInThePainterAndOnTheModel
   paintingOnTheModelLandsInTheTextureThroughTheProjector
   layersOnDifferentPartsWithRegions
   saveQuitReopenFindsEverything

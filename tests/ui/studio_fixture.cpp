@@ -74,6 +74,7 @@ bool StudioFixture::open(const std::filesystem::path& file,
 }
 
 QImage StudioFixture::grab() {
+  QApplication::processEvents();  // pending layout: the frame is grabbed at the size shown
   QImage frame = viewport().grabFramebuffer();
   QApplication::processEvents();
   return frame;

@@ -324,6 +324,45 @@ class StudioTest : public QObject {
     QCOMPARE(differing_pixels(*f.document().textures().find(id), painted), std::size_t(0));
   }
 
+  // One brush: ] on the model grows the size the painter shows, the circle on the model and on
+  // the canvas is that many screen pixels, and a stroke in the painter is that wide on screen.
+  void oneBrushSizeInThePainterAndOnTheModel() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.window().show_painter();
+    QApplication::processEvents();
+    ui::TexturePainter* painter = f.window().painter();
+    auto* size = painter->findChild<ui::SliderField*>("BrushSize");
+    QVERIFY(size);
+    const double before = painter->brush().radius;
+    QAction* larger = nullptr;
+    for (QAction* a : f.window().findChildren<QAction*>())
+      if (a->text() == "Larger Brush") larger = a;
+    QVERIFY(larger);
+    for (int i = 0; i < 3; ++i)
+      larger->trigger();
+    const double radius = painter->brush().radius;
+    QVERIFY(std::abs(radius - before * 1.2 * 1.2 * 1.2) < 0.01);
+    QCOMPARE(std::lround(size->value()), std::lround(radius));
+    QCOMPARE(double(f.viewport().brush_circle_radius()), radius);
+    // A horizontal stroke across the canvas paints a band 2 × radius screen pixels high.
+    painter->new_texture(512);
+    painter->brush().hardness = 1.f;
+    ui::TextureCanvas* canvas = painter->canvas();
+    const QRectF r = canvas->image_rect();
+    drag(canvas, r.center() - QPointF(r.width() * 0.3, 0),
+         r.center() + QPointF(r.width() * 0.3, 0));
+    const std::string id = f.document().highlights().layers[0].texture;
+    const Image& t = *f.document().textures().find(id);
+    int rows = 0;
+    for (int y = 0; y < t.height; ++y)
+      rows += t.pixel(t.width / 2, y)[3] > 128;
+    const double band_on_screen = rows * r.height() / t.height;
+    QVERIFY2(
+        std::abs(band_on_screen - 2 * radius) < 0.1 * 2 * radius + 2,
+        qPrintable(QString("band %1 screen px, brush radius %2").arg(band_on_screen).arg(radius)));
+  }
+
   void paintingOnTheModelLandsInTheTextureThroughTheProjector() {
     StudioFixture f;
     QVERIFY(open_bear(f));
@@ -943,26 +982,38 @@ class StudioTest : public QObject {
   void outlineWidthFollowsTheSettingThroughFrameAll() {
     StudioFixture f;
     QVERIFY(open_bear(f));
-    auto red_pixels = [&](float width) {
+    // The median run of outline pixels where each row first meets the model from the left or
+    // the right: the line's width across a near-vertical stretch of silhouette.
+    auto width_on_screen = [&](float width) {
       SilhouetteStyle style;
       style.color = {1.f, 0.f, 0.f};
       style.width = width;
       f.viewport().scene().set_silhouettes(style);
-      const QImage image = f.grab();
-      std::size_t n = 0;
+      const QImage image = f.grab().convertToFormat(QImage::Format_RGB32);
+      auto red = [&](int x, int y) {
+        const QRgb c = image.pixel(x, y);
+        return qRed(c) > 200 && qGreen(c) < 50 && qBlue(c) < 50;
+      };
+      std::vector<int> runs;
       for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-          const QColor c = image.pixelColor(x, y);
-          n += c.red() > 200 && c.green() < 50 && c.blue() < 50;
+        for (const int step : {1, -1}) {
+          int x = step > 0 ? 0 : image.width() - 1;
+          while (x >= 0 && x < image.width() && !red(x, y))
+            x += step;
+          int run = 0;
+          for (; x >= 0 && x < image.width() && red(x, y); x += step)
+            ++run;
+          if (run > 0) runs.push_back(run);
         }
-      return double(n);
+      if (runs.size() < 50) return 0.0;
+      std::nth_element(runs.begin(), runs.begin() + runs.size() / 2, runs.end());
+      return double(runs[runs.size() / 2]);
     };
-    const double one = red_pixels(1.f), two = red_pixels(2.f);
-    QVERIFY2(two > 1.7 * one, qPrintable(QString("%1 → %2").arg(one).arg(two)));
+    QCOMPARE(width_on_screen(1.f), 1.0);
+    QCOMPARE(width_on_screen(2.f), 2.0);
+    QCOMPARE(width_on_screen(4.f), 4.0);
     f.viewport().frame_all();
-    const double framed = red_pixels(2.f);
-    QVERIFY2(std::abs(framed - two) < 0.05 * two,
-             qPrintable(QString("%1 before F, %2 after").arg(two).arg(framed)));
+    QCOMPARE(width_on_screen(2.f), 2.0);
   }
 
   // Values the sidecar reader cannot judge alone are named on open, with their fallback: an
@@ -1136,6 +1187,13 @@ class StudioTest : public QObject {
 };
 
 int main(int argc, char** argv) {
+  // Each test function runs in its own process, two at a time: each gets its own home folder so
+  // that their settings (recent files, window state) never mix. Mesa keeps its shader cache.
+  const QByteArray home = qgetenv("HOME");
+  if (qEnvironmentVariableIsEmpty("MESA_SHADER_CACHE_DIR") && !home.isEmpty())
+    qputenv("MESA_SHADER_CACHE_DIR", home + "/.cache/mesa_shader_cache");
+  QTemporaryDir own_home(QDir::currentPath() + "/home-XXXXXX");       // not below the temp folder,
+  if (own_home.isValid()) qputenv("HOME", own_home.path().toUtf8());  // which recent files skip
   QSurfaceFormat::setDefaultFormat(glint::ui::VtkViewport::surface_format());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);

@@ -15,9 +15,11 @@
 namespace glint::ui {
 
 struct BrushSettings {
-  float radius = 12.f;        // texture pixels (the painter)
-  float model_radius = 20.f;  // screen pixels (painting on the model)
-  float hardness = 0.6f;      // fraction of the radius painted at full strength
+  // One brush for the painter's canvas and for painting on the model: its radius is in screen
+  // pixels, the circle the artist sees in either place (the canvas converts it to texture pixels
+  // at its zoom, the model through the projector).
+  float radius = 20.f;
+  float hardness = 0.6f;  // fraction of the radius painted at full strength
   float opacity = 1.f;
   glm::vec3 color{1.f};
   bool erase = false;

@@ -63,7 +63,7 @@ void TextureCanvas::paintEvent(QPaintEvent*) {
   if (brush_.mirror_y)
     painter.drawLine(QPointF(r.left(), r.center().y()), QPointF(r.right(), r.center().y()));
   if (cursor_inside_) {
-    const double radius = double(brush_.radius) / image_->width * r.width();
+    const double radius = brush_.radius;
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setPen(QPen(QColor(0, 0, 0, 140), 3));
     painter.drawEllipse(cursor_, radius, radius);
@@ -76,12 +76,18 @@ void TextureCanvas::paintEvent(QPaintEvent*) {
   }
 }
 
+float TextureCanvas::texture_radius() const {
+  const QRectF r = image_rect();
+  return r.width() > 0 && image_ ? brush_.radius * float(double(image_->width) / r.width())
+                                 : brush_.radius;
+}
+
 void TextureCanvas::mousePressEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton) return;
   if (prepare_) image_ = prepare_();
   if (!image_) return;
   stroke_ = std::make_unique<BrushStroke>(*image_, brush_);
-  stroke_->to(to_pixel(event->position()), glm::vec2(brush_.radius));
+  stroke_->to(to_pixel(event->position()), glm::vec2(texture_radius()));
   update();
   Q_EMIT stroke_changed();
 }
@@ -90,7 +96,7 @@ void TextureCanvas::mouseMoveEvent(QMouseEvent* event) {
   cursor_ = event->position();
   cursor_inside_ = true;
   if (stroke_) {
-    stroke_->to(to_pixel(event->position()), glm::vec2(brush_.radius));
+    stroke_->to(to_pixel(event->position()), glm::vec2(texture_radius()));
     Q_EMIT stroke_changed();
   }
   update();

@@ -38,6 +38,8 @@ class TextureCanvas : public QWidget {
  private:
   glm::vec2 to_pixel(const QPointF& p) const;
 
+  // The brush's screen radius in texture pixels at the canvas' current zoom.
+  float texture_radius() const;
   BrushSettings& brush_;
   Image* image_ = nullptr;
   std::function<Image*()> prepare_;

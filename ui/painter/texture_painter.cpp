@@ -34,8 +34,8 @@ QToolButton* toggle(const QString& text, const QString& tip, QWidget* parent) {
 
 }  // namespace
 
-TexturePainter::TexturePainter(StudioDocument& document, QWidget* parent)
-    : QWidget(parent), document_(document) {
+TexturePainter::TexturePainter(StudioDocument& document, BrushSettings& brush, QWidget* parent)
+    : QWidget(parent), document_(document), brush_(brush) {
   auto* column = new QVBoxLayout(this);
   column->setContentsMargins(4, 4, 4, 4);
   auto* bar = new QToolBar(this);
@@ -80,7 +80,9 @@ TexturePainter::TexturePainter(StudioDocument& document, QWidget* parent)
   column->addWidget(canvas_, 1);
 
   auto* form = new QFormLayout;
-  size_ = new SliderField(1, 128, 1, 0, this);
+  size_ = new SliderField(2, 400, 1, 0, this);  // screen pixels, as on the model
+  size_->setObjectName("BrushSize");
+  size_->set_suffix(tr(" px"));
   size_->set_suffix(" px");
   hardness_ = new SliderField(0, 1, 0.05, 2, this);
   opacity_ = new SliderField(0, 1, 0.05, 2, this);
@@ -210,8 +212,6 @@ void TexturePainter::new_texture(int size) {
     l.texture = id;
     l.method = HighlightMethod::ProjectedTexture;
   });
-  brush_.radius = std::max(2.f, float(size) / 20.f);
-  sync_brush_controls();
   show_current();
 }
 

@@ -27,10 +27,12 @@ class TexturePainter : public QWidget {
   Q_OBJECT
 
  public:
-  TexturePainter(StudioDocument& document, QWidget* parent = nullptr);
+  TexturePainter(StudioDocument& document, BrushSettings& brush, QWidget* parent = nullptr);
   QUndoStack* undo_stack() { return &undo_; }
   TextureCanvas* canvas() const { return canvas_; }
   BrushSettings& brush() { return brush_; }
+  // Shows the brush's values again after they changed elsewhere (keys, the wheel on the model).
+  void sync_brush_controls();
 
   void fill();
   void clear();
@@ -44,10 +46,9 @@ class TexturePainter : public QWidget {
   void show_current();
   Image* paintable();  // the current layer's texture, made paintable
   void record(const Image& before, const QString& name);
-  void sync_brush_controls();
 
   StudioDocument& document_;
-  BrushSettings brush_;
+  BrushSettings& brush_;  // shared with painting on the model
   QUndoStack undo_;
   TextureCanvas* canvas_;
   QLabel* title_;

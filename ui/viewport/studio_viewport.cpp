@@ -438,7 +438,7 @@ void StudioViewport::pick_region_at(const QPointF& p) {
 void StudioViewport::paint_region_at(const QPointF& p, bool erase) {
   const std::optional<SurfaceHit> hit = pick(p);
   if (!hit || !document_.layer(drag_layer_)) return;
-  const float radius = brush_.model_radius * world_per_pixel(hit->position);
+  const float radius = brush_.radius * world_per_pixel(hit->position);
   const std::vector<Index> faces =
       faces_under_brush(document_.surface(), hit->face, hit->position, radius);
   document_.edit_layer(
@@ -476,7 +476,7 @@ void StudioViewport::paint_texture_at(const QPointF& p) {
   if (!image) return;
   const ProjectorFrame& f = solved->frame;
   const glm::vec2 uv = projective_texcoord(f, hit->position);
-  const float radius_world = brush_.model_radius * world_per_pixel(hit->position);
+  const float radius_world = brush_.radius * world_per_pixel(hit->position);
   const glm::vec2 pixel(uv.x * float(image->width), (1.f - uv.y) * float(image->height));
   const glm::vec2 radius(radius_world / f.size.x * float(image->width),
                          radius_world / f.size.y * float(image->height));
@@ -507,7 +507,7 @@ void StudioViewport::mouseMoveEvent(QMouseEvent* event) {
   const bool brush_tool = tool_ == Tool::PaintRegion || tool_ == Tool::PaintTexture;
   if (brush_tool) {
     overlay_state_.brush = q;
-    overlay_state_.brush_radius = brush_.model_radius;
+    overlay_state_.brush_radius = brush_.radius;
     overlay_state_.brush_erase =
         tool_ == Tool::PaintRegion && (brush_.erase || (event->modifiers() & Qt::ControlModifier));
   }
@@ -550,17 +550,22 @@ void StudioViewport::mouseReleaseEvent(QMouseEvent*) {
   finish_drag();
 }
 
+void StudioViewport::refresh_brush() {
+  overlay_state_.brush_radius = brush_.radius;
+  overlay_->set_state(overlay_state_);
+}
+
 void StudioViewport::wheelEvent(QWheelEvent* event) {
   const QPoint angle = event->angleDelta();
   const int steps = angle.y() != 0 ? angle.y() : angle.x();  // Alt turns the wheel sideways on X11
   if (steps == 0) return;
   const double notches = steps / 120.0;
   const Qt::KeyboardModifiers mods = event->modifiers();
-  if (brush_.model_radius > 0 && (tool_ == Tool::PaintRegion || tool_ == Tool::PaintTexture)
+  if (brush_.radius > 0 && (tool_ == Tool::PaintRegion || tool_ == Tool::PaintTexture)
       && (mods & Qt::ControlModifier)) {
-    brush_.model_radius =
-        std::clamp(float(brush_.model_radius * std::pow(1.15, notches)), 2.f, 400.f);
-    overlay_state_.brush_radius = brush_.model_radius;
+    brush_.radius = std::clamp(float(brush_.radius * std::pow(1.15, notches)), 2.f, 400.f);
+    overlay_state_.brush_radius = brush_.radius;
+    Q_EMIT brush_changed();
     overlay_->set_state(overlay_state_);
     return;
   }

@@ -67,12 +67,17 @@ class StudioViewport : public VtkViewport {
   // The on-screen handles of the current layer, as last drawn.
   const std::optional<ProjectorGizmo>& projector_gizmo() const { return overlay_state_.projector; }
   const LightGizmo& light_gizmo() const { return overlay_state_.light; }
+  float brush_circle_radius() const { return overlay_state_.brush_radius; }  // screen pixels
   // Faces tinted as the current layer's region (shown while a region tool is active).
   std::size_t region_faces_shown() const { return region_->face_count(); }
+
+  // The brush circle at its current size (after [ or ], or the painter's Size field).
+  void refresh_brush();
 
  Q_SIGNALS:
   void camera_changed();
   void status_message(const QString& message);
+  void brush_changed();  // the wheel resized the brush
 
  protected:
   void mousePressEvent(QMouseEvent* event) override;
