@@ -266,6 +266,8 @@ void ToonRenderer::State::update_uniforms() {
   u->SetUniform4f("glintViewer", viewer4);
   u->SetUniform3f("glintBaseColor", &base_color.x);
   u->SetUniformi("glintMaskMode", mask ? 1 : 0);
+  // How many depth slopes the surface steps back for the silhouette lines (the shader's end).
+  u->SetUniformf("glintLineReach", style.enabled ? 0.5f * style.width + 1.f : 0.f);
   u->SetUniformi("glintTangentMode", tangent_source == TangentSource::Given ? 1 : 0);
   glm::vec3 ref = reference;
   if (!fixed_reference) {
@@ -466,6 +468,7 @@ void ToonRenderer::set_silhouettes(const SilhouetteStyle& style) {
   s.style = style;
   s.lines_actor->GetProperty()->SetColor(style.color.x, style.color.y, style.color.z);
   s.lines_actor->GetProperty()->SetLineWidth(style.width);
+
   if (topology_changed && s.surface) {
     SilhouetteOptions options;
     options.border_edges = style.border_edges;
