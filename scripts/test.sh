@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Sets up the machine, builds Glint and runs the whole test suite; then builds the core and its
-# unit tests under AddressSanitizer + UndefinedBehaviorSanitizer and runs them again.
+# Sets up the machine, checks the formatting, builds Glint (warnings are errors) and runs the
+# whole test suite; then builds everything under AddressSanitizer + UndefinedBehaviorSanitizer and
+# runs the whole suite again.
 #   GLINT_SKIP_SANITIZERS=1   skip the sanitizer pass (a quicker local run)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -24,6 +25,14 @@ run_tests() { # preset
     with_display ctest --preset "$1" --rerun-failed -j1 -V
   fi
 }
+
+# Formatting: every C++ file as the checked-in .clang-format has it.
+if [ -d .git ] || git rev-parse --git-dir >/dev/null 2>&1; then
+  git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run --Werror
+else
+  find app core tests ui \( -name '*.cpp' -o -name '*.hpp' \) -print0 |
+    xargs -0 clang-format --dry-run --Werror
+fi
 
 cmake --preset default >/dev/null
 cmake --build --preset default

@@ -16,7 +16,14 @@ target_compile_definitions(glint_render_tests PRIVATE GLINT_CLI="$<TARGET_FILE:g
 add_dependencies(glint_render_tests glint)
 glint_target_defaults(glint_render_tests)
 vtk_module_autoinit(TARGETS glint_render_tests MODULES ${VTK_LIBRARIES})
-gtest_discover_tests(glint_render_tests PROPERTIES LABELS render TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+# Leaks are the unit tests' business under the sanitizers: VTK and Mesa keep process-lifetime
+# allocations that LeakSanitizer cannot tell from ours (see tests/ui/CMakeLists.txt).
+set(glint_render_environment "")
+if(GLINT_SANITIZERS)
+  set(glint_render_environment "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:halt_on_error=1")
+endif()
+gtest_discover_tests(glint_render_tests PROPERTIES LABELS render TIMEOUT 600
+                     ENVIRONMENT "${glint_render_environment}" DISCOVERY_TIMEOUT 60)
 
 add_executable(glint_render_unit_tests test_camera_navigation.cpp test_render_core.cpp)
 target_link_libraries(glint_render_unit_tests PRIVATE glint_render_test_support GTest::gtest_main)

@@ -43,8 +43,15 @@ set(glint_ui_test_functions
   layerWithNoLitPointSaysSo
   recentFilesAreCanonicalAbsolutePaths
   relativeOpenSavesLikeAbsolute)
+# Under the sanitizers, memory errors and undefined behaviour stop a test, but leaks are not
+# counted here: Qt, D-Bus, fontconfig and Mesa keep process-lifetime allocations that LeakSanitizer
+# cannot tell from ours (the core's unit tests check leaks).
+set(glint_ui_environment "QT_QPA_PLATFORM=xcb")
+if(GLINT_SANITIZERS)
+  list(APPEND glint_ui_environment "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:halt_on_error=1")
+endif()
 foreach(fn IN LISTS glint_ui_test_functions)
   add_test(NAME Studio.${fn} COMMAND glint_ui_tests ${fn})
-  set_tests_properties(Studio.${fn} PROPERTIES LABELS ui TIMEOUT 300
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  set_tests_properties(Studio.${fn} PROPERTIES LABELS ui TIMEOUT 600
+    ENVIRONMENT "${glint_ui_environment}")
 endforeach()

@@ -66,6 +66,9 @@ VtkViewport::VtkViewport(QWidget* parent) : QOpenGLWidget(parent) {
 }
 
 VtkViewport::~VtkViewport() {
+  // QOpenGLWidget's destructor destroys the context after this object has stopped being a
+  // VtkViewport: the handler below must not run then (it would call finalize() on it).
+  if (context()) disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
   if (initialised_ && context()) {
     makeCurrent();
     finalize();
