@@ -19,6 +19,7 @@
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 
@@ -37,6 +38,12 @@ namespace glint::ui {
 namespace {
 
 constexpr int kMaxRecent = 10;
+// Where the demo's own copy of the character lives (never a recent file).
+std::filesystem::path demo_folder() {
+  std::error_code ec;
+  return std::filesystem::temp_directory_path(ec) / "glint-demo";
+}
+
 bool is_sidecar_name(const QString& file) {
   return file.endsWith(".glint.json", Qt::CaseInsensitive);
 }
@@ -223,8 +230,10 @@ void MainWindow::build_actions() {
   });
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), this,
-                  [this] { viewport_->frame_all(); });
+  // F frames the model in the view shown: in the compare view, for one pane's shape.
+  view->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), this, [this] {
+    (central_->currentIndex() == 1 ? compare_->projected() : viewport_)->frame_all();
+  });
   QMenu* views = view->addMenu(tr("Standard &Views"));
   const struct {
     const char* name;
@@ -338,7 +347,14 @@ void MainWindow::set_tool(Tool tool) {
 void MainWindow::set_compare(bool on) {
   central_->setCurrentIndex(on ? 1 : 0);
   compare_action_->setChecked(on);
-  if (on) compare_->measure();
+  if (on) {
+    // The panes share the camera framed for the single view, twice as wide: frame the model in
+    // a pane once the panes have their size.
+    QTimer::singleShot(0, this, [this] {
+      if (central_->currentIndex() == 1) compare_->projected()->frame_all();
+    });
+    compare_->measure();
+  }
   iou_label_->setVisible(on && compare_->last().has_value());
   (on ? compare_->projected() : viewport_)->update();
 }
@@ -433,7 +449,7 @@ void MainWindow::open_demo() {
   }
   // The demo starts fresh in a folder of its own, with its own copy of the model: its document
   // is neither read from nor saved next to the shared model, and names the copy relatively.
-  const std::filesystem::path folder = std::filesystem::temp_directory_path(ec) / "glint-demo";
+  const std::filesystem::path folder = demo_folder();
   const std::filesystem::path model = folder / demo.filename();
   const std::filesystem::path sidecar = folder / "bear.glint.json";
   std::filesystem::create_directories(folder, ec);
@@ -477,7 +493,8 @@ void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {
   } else {
     viewport_->standard_view(StandardView::Front);
   }
-  if (!path.startsWith(QDir::tempPath()) && !path.contains("glint-demo")) add_recent(path);
+  // Every file the artist opens is a recent file, wherever it lies, except the demo's copy.
+  if (!path.startsWith(QString::fromStdString(demo_folder().string()))) add_recent(path);
   statusBar()->showMessage(tr("Opened %1").arg(path), 4000);
   if (!problem.isEmpty())
     show_error(tr("Highlight document not read"),

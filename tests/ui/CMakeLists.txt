@@ -34,6 +34,7 @@ set(glint_ui_test_functions
   saveAfterTheTexturesFolderVanishedWritesEveryTexture
   aFailedSaveKeepsTheDocumentAndThePreviousSet
   sameDocumentLightAndCameraGiveTheSamePicture
+  comparePanesFrameTheModel
   gizmoAndTextureShowTheSameProjector
   outlineWidthFollowsTheSettingThroughFrameAll
   openingADocumentKeepsTheWindowSize

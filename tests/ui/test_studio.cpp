@@ -855,6 +855,39 @@ class StudioTest : public QObject {
 
   // A layer whose region holds no lit point says so in the layer list and the status bar, and
   // stays selectable; it recovers when the light reaches its region.
+  // Compare view: each pane frames the whole model on entering it and on F; the single view's
+  // framing, twice as wide as a pane, cut the model at the panes' sides.
+  void comparePanesFrameTheModel() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    // Model pixels (warm, as model_pixels() counts them) in the outermost columns.
+    auto touches_the_sides = [](const QImage& frame) {
+      for (int y = 0; y < frame.height(); ++y)
+        for (const int x : {0, 1, frame.width() - 2, frame.width() - 1}) {
+          const QRgb c = frame.pixel(x, y);
+          if (qRed(c) > qBlue(c) + 12) return true;
+        }
+      return false;
+    };
+    f.viewport().frame_all();
+    // Zoomed in the single view so that the model fills its width.
+    for (int notch = 0; notch < 2; ++notch)
+      wheel(&f.viewport(), QPointF(f.viewport().width() / 2.0, f.viewport().height() / 2.0), 1);
+    f.window().set_compare(true);
+    for (int i = 0; i < 5; ++i)
+      QApplication::processEvents();
+    ui::StudioViewport* pane = f.window().compare_view()->projected();
+    QImage frame = pane->grabFramebuffer();
+    QVERIFY2(!touches_the_sides(frame), "the model is cut at the pane's sides after entering");
+    QVERIFY(model_pixels(frame) > 2000);
+    wheel(pane, QPointF(pane->width() / 2.0, pane->height() / 2.0), 8);
+    QVERIFY(touches_the_sides(pane->grabFramebuffer()));
+    for (QAction* a : f.window().findChildren<QAction*>())
+      if (a->shortcut() == QKeySequence(Qt::Key_F)) a->trigger();
+    QApplication::processEvents();
+    QVERIFY2(!touches_the_sides(pane->grabFramebuffer()), "F did not frame the pane");
+  }
+
   // The gizmo and the texture show the same projector: after the light moves, after an orbit and
   // after offsets, the texture's footprint lies inside the gizmo's rectangle and fills much of
   // it (a rounded square fills most of its projector).
