@@ -202,11 +202,17 @@ TEST(CliCheck, NamesEveryProblemOfEveryFile) {
   EXPECT_FALSE(j["files"][0]["ok"].get<bool>());
   EXPECT_NE(j["files"][0]["errors"][0].get<std::string>().find("nan.off: line"), std::string::npos);
   const auto& doc = j["files"][1];
-  ASSERT_EQ(doc["errors"].size(), 2u) << doc.dump(1);
-  EXPECT_EQ(doc["errors"][0].get<std::string>().rfind("/layers/0/texture: no built-in texture", 0),
-            0u);
-  EXPECT_EQ(doc["errors"][1].get<std::string>().rfind("/layers/1/texture: ", 0), 0u);
-  EXPECT_NE(doc["errors"][1].get<std::string>().find("gone.png: no such file"), std::string::npos);
+  // Built-in texture names are the renderer's: a core-only build (no `render` command) cannot
+  // check them.
+  const bool with_renderer = run("render x.off").err.find("unknown command") == std::string::npos;
+  ASSERT_EQ(doc["errors"].size(), with_renderer ? 2u : 1u) << doc.dump(1);
+  if (with_renderer) {
+    EXPECT_EQ(
+        doc["errors"][0].get<std::string>().rfind("/layers/0/texture: no built-in texture", 0), 0u);
+  }
+  const std::string missing = doc["errors"].back().get<std::string>();
+  EXPECT_EQ(missing.rfind("/layers/1/texture: ", 0), 0u);
+  EXPECT_NE(missing.find("gone.png: no such file"), std::string::npos);
   ASSERT_EQ(doc["warnings"].size(), 2u) << doc.dump(1);
   EXPECT_EQ(doc["warnings"][0].get<std::string>().rfind("/layers/0/region/faces: 2 of 4 faces", 0),
             0u);
