@@ -63,7 +63,7 @@ void check_texture(const std::filesystem::path& folder, const HighlightLayer& la
   const std::filesystem::path file = folder / id;
 #ifdef GLINT_WITH_RENDER
   try {
-    read_png(file);
+    read_highlight_texture(file);
   } catch (const InputError& e) {
     entry["errors"].push_back(pointer + ": " + message(e));
   }

@@ -92,7 +92,7 @@ TextureChoice load_texture(const std::string& spec) {
     }
     return {make_builtin_texture(name), spec};
   }
-  return {read_png(spec), spec};
+  return {read_highlight_texture(spec), spec};
 }
 
 ToonRamp load_ramp(const std::string& spec) {

@@ -185,6 +185,27 @@ TEST(Png, BadFilesGiveReasons) {
             std::string::npos);
 }
 
+// A highlight texture without an alpha channel takes its coverage from its luminance; one with
+// alpha keeps it. The seed PNGs of tests/fuzz hold (37x + 11y + 53c) mod 256 in channel c.
+TEST(Png, TexturesWithoutAlphaTakeCoverageFromLuminance) {
+  const std::filesystem::path seeds =
+      std::filesystem::path(GLINT_TEST_DATA_DIR) / "../fuzz/corpus/png";
+  bool has_alpha = true;
+  const Image grey_opaque = read_png(seeds / "grey_2x2.png", &has_alpha);
+  EXPECT_FALSE(has_alpha);
+  EXPECT_EQ(grey_opaque.pixel(1, 1)[3], 255);
+  const Image grey = read_highlight_texture(seeds / "grey_2x2.png");
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x)
+      EXPECT_EQ(grey.pixel(x, y)[3], (37 * x + 11 * y) % 256);
+  const Image rgb = read_highlight_texture(seeds / "rgb_3x5.png");
+  const std::uint8_t* p = rgb.pixel(2, 4);  // r = 118, g = 171, b = 224
+  EXPECT_EQ(p[0], 118);
+  EXPECT_NEAR(p[3], 0.2126 * 118 + 0.7152 * 171 + 0.0722 * 224, 0.5);
+  const Image rgba = read_highlight_texture(seeds / "rgba_4x3.png");
+  EXPECT_EQ(rgba.pixel(1, 2)[3], (37 * 1 + 11 * 2 + 53 * 3) % 256);  // its own alpha
+}
+
 // Text chunks are dropped before libpng reads the file; the pixels are the same.
 TEST(Png, TextChunksDoNotChangeThePixels) {
   const Image star = make_builtin_texture("star", 32);

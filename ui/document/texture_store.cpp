@@ -28,7 +28,7 @@ TextureStore::Entry& TextureStore::entry(const std::string& id) {
         e.image = std::make_unique<Image>(
             make_builtin_texture(id.substr(std::string(kBuiltinPrefix).size())));
       else
-        e.image = std::make_unique<Image>(read_png(file_for(id)));
+        e.image = std::make_unique<Image>(read_highlight_texture(file_for(id)));
       e.version = ++next_version_;
     } catch (const InputError& error) {
       e.error = error.file() + ": " + error.detail();

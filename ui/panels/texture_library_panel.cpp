@@ -151,7 +151,7 @@ void TextureLibraryPanel::import_dialog() {
 
 bool TextureLibraryPanel::import_file(const QString& file) {
   try {
-    Image image = read_png(std::filesystem::path(file.toStdString()));
+    Image image = read_highlight_texture(std::filesystem::path(file.toStdString()));
     const std::string id =
         document_.textures().id_for_file(std::filesystem::path(file.toStdString()));
     document_.textures().put(id, std::move(image), false);

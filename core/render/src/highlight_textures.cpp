@@ -157,4 +157,14 @@ Image make_builtin_texture(std::string_view name, int size) {
   return image;
 }
 
+Image read_highlight_texture(const std::filesystem::path& file) {
+  bool has_alpha = true;
+  Image image = read_png(file, &has_alpha);
+  if (!has_alpha)
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+      image.rgba[i + 3] = static_cast<std::uint8_t>(std::lround(
+          0.2126 * image.rgba[i] + 0.7152 * image.rgba[i + 1] + 0.0722 * image.rgba[i + 2]));
+  return image;
+}
+
 }  // namespace glint

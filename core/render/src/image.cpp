@@ -81,7 +81,7 @@ std::string pixel_chunks(const std::string& name, std::string_view bytes) {
 
 }  // namespace
 
-Image read_png(const std::filesystem::path& file) {
+Image read_png(const std::filesystem::path& file, bool* has_alpha) {
   const std::string name = file.string();
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw InputError(name, "", "no such file");
@@ -95,10 +95,10 @@ Image read_png(const std::filesystem::path& file) {
   if (!in) throw InputError(name, "", "cannot be opened");
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(size));
-  return decode_png(bytes, name);
+  return decode_png(bytes, name, has_alpha);
 }
 
-Image decode_png(std::string_view file_bytes, const std::string& name) {
+Image decode_png(std::string_view file_bytes, const std::string& name, bool* has_alpha) {
   check_png_header(name, file_bytes);
   const std::string bytes = pixel_chunks(name, file_bytes);
 
@@ -107,6 +107,7 @@ Image decode_png(std::string_view file_bytes, const std::string& name) {
   png.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()))
     throw InputError(name, "", std::string("corrupt PNG: ") + png.message);
+  if (has_alpha) *has_alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   png.format = PNG_FORMAT_RGBA;
   Image image = make_image(int(png.width), int(png.height));
   if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr)) {

@@ -4,6 +4,7 @@
 // writes the PNGs in resources/textures (tools/make_highlight_textures) and serves
 // `--texture builtin:NAME` at run time.
 
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,5 +17,10 @@ const std::vector<std::string>& builtin_texture_names();
 bool is_builtin_texture(std::string_view name);
 // Throws std::invalid_argument for an unknown name.
 Image make_builtin_texture(std::string_view name, int size = 256);
+
+// A highlight texture from a PNG file. Coverage is the alpha channel; a file without one (a
+// grey or RGB image) takes its coverage from its luminance (Rec. 709 weights), so a white shape on
+// black is that shape, not an opaque square.
+Image read_highlight_texture(const std::filesystem::path& file);
 
 }  // namespace glint

@@ -28,9 +28,11 @@ Image make_image(int width, int height, std::uint8_t r = 0, std::uint8_t g = 0, 
 // Largest side accepted on input (a highlight texture is never this large).
 inline constexpr int kMaxImageSide = 8192;
 
-Image read_png(const std::filesystem::path& file);
+// `has_alpha`, when given, says whether the file had an alpha channel (or transparency); without
+// one every pixel reads as opaque.
+Image read_png(const std::filesystem::path& file, bool* has_alpha = nullptr);
 // The same from bytes held in memory; `name` is the file named in an error.
-Image decode_png(std::string_view bytes, const std::string& name);
+Image decode_png(std::string_view bytes, const std::string& name, bool* has_alpha = nullptr);
 // The PNG bytes of an image; `name` is the file named in an error.
 std::string encode_png(const Image& image, const std::string& name);
 // Writes atomically (temporary file, then rename).
