@@ -14,7 +14,9 @@ with_display() {
   if [ -n "${DISPLAY:-}" ]; then
     "$@"
   else
-    xvfb-run -a -s "-screen 0 1920x1080x24 -nolisten tcp" "$@"
+    # -noreset: Xvfb otherwise resets when its last client leaves, and a test starting in that
+    # moment is refused ("could not connect to display") while tests come and go two at a time.
+    xvfb-run -a -s "-screen 0 1920x1080x24 -nolisten tcp -noreset" "$@"
   fi
 }
 
