@@ -108,7 +108,6 @@ TEST(FileSet, AFailingWriterLeavesThePreviousSetAndNoNewFolder) {
 TEST(FileSet, AFullDiskLeavesThePreviousSet) {
   const fs::path folder = fresh_folder("full");
   write_file_set(set_of(folder, kOld));
-  std::string message;
   // A file-size limit of 10 kB makes the 20 kB texture's write fail the way a full disk does.
   const int status = in_child([&] {
     ::signal(SIGXFSZ, SIG_IGN);

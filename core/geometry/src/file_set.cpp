@@ -130,7 +130,7 @@ bool complete_interrupted_save(const fs::path& last_file) {
                        "names a file outside the document's folder or not a temporary beside "
                        "its target");
     const fs::path real_parent = fs::weakly_canonical(folder / target.parent_path(), ec);
-    if (escapes(real_parent.lexically_relative(root)) && real_parent != root)
+    if (escapes(real_parent.lexically_relative(root)))
       throw InputError(name, where, "leads outside the document's folder");
     renames.push_back({folder / temp, folder / target});
   }
