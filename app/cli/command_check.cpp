@@ -1,11 +1,12 @@
 // glint check FILE... [--json]: validates meshes and sidecars (with the model and the textures a
 // sidecar names) without rendering, every file in turn, so that a pipeline learns every problem
 // in one run. Exit status 0 when every file is usable (warnings allowed), 1 when any is not.
-#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 
+#include "glint/geometry/builtin_id.hpp"
 #include "glint/geometry/document_check.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/mesh_report.hpp"
@@ -50,13 +51,10 @@ void check_mesh(const std::filesystem::path& file, Json& entry) {
 void check_texture(const std::filesystem::path& folder, const HighlightLayer& layer,
                    const std::string& pointer, Json& entry) {
   const std::string& id = layer.texture;
-  constexpr const char* kBuiltin = "builtin:";
-  if (id.rfind(kBuiltin, 0) == 0) {
+  if (const std::optional<std::string> name = builtin_name(id)) {
 #ifdef GLINT_WITH_RENDER
-    const std::string name = id.substr(std::string(kBuiltin).size());
-    const auto& names = builtin_texture_names();
-    if (std::find(names.begin(), names.end(), name) == names.end())
-      entry["errors"].push_back(pointer + ": no built-in texture '" + name + "'");
+    if (!is_builtin_texture(*name))
+      entry["errors"].push_back(pointer + ": no built-in texture '" + *name + "'");
 #endif
     return;
   }

@@ -6,6 +6,7 @@
 
 #include <vtkRenderer.h>
 
+#include "glint/geometry/builtin_id.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/maximal_intensity.hpp"
 #include "glint/geometry/mesh_io.hpp"
@@ -81,8 +82,8 @@ struct TextureChoice {
 };
 
 TextureChoice load_texture(const std::string& spec) {
-  if (spec.rfind("builtin:", 0) == 0) {
-    const std::string name = spec.substr(8);
+  if (const std::optional<std::string> builtin = builtin_name(spec)) {
+    const std::string& name = *builtin;
     if (!is_builtin_texture(name)) {
       std::string all;
       for (const std::string& n : builtin_texture_names())
@@ -96,7 +97,7 @@ TextureChoice load_texture(const std::string& spec) {
 }
 
 ToonRamp load_ramp(const std::string& spec) {
-  const std::string name = spec.rfind("builtin:", 0) == 0 ? spec.substr(8) : spec;
+  const std::string name = builtin_name(spec).value_or(spec);
   try {
     return builtin_ramp(name);
   } catch (const std::invalid_argument& e) {
