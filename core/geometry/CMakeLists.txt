@@ -22,6 +22,7 @@ add_library(glint_core STATIC
   src/mesh_topology.cpp
   src/morton_order.cpp
   src/normals.cpp
+  src/open_model.cpp
   src/orientation.cpp
   src/obj_parse.cpp
   src/off_parse.cpp

@@ -59,8 +59,8 @@ struct StudioScene {
   std::unique_ptr<ui::StudioViewport> viewport;
 
   StudioScene() {
-    auto model = ui::MeshLoader::load(
-        demo_model(), std::filesystem::temp_directory_path() / "bench.glint.json", {});
+    auto model =
+        open_model(demo_model(), std::filesystem::temp_directory_path() / "bench.glint.json", {});
     HighlightDocument d;
     HighlightLayer layer;
     d.layers.push_back(layer);

@@ -22,6 +22,7 @@ add_executable(glint_unit_tests
   test_parsers_match_openmesh.cpp
   test_mesh_io.cpp
   test_normals.cpp
+  test_open_model.cpp
   test_orientation.cpp
   test_projector.cpp
   test_sidecar.cpp

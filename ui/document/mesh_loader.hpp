@@ -1,7 +1,6 @@
 #pragma once
-// Opens a character off the UI thread: reads and validates the mesh, builds its topology,
-// normals and face clusters, computes the curvature (with progress, cancellable), and reads the
-// sidecar beside it. One load at a time; starting another or cancelling discards the running one.
+// Opens a character off the UI thread (glint::open_model on Qt's thread pool), with progress
+// and Cancel. One load at a time; starting another or cancelling discards the running one.
 
 #include <atomic>
 #include <filesystem>
@@ -31,14 +30,9 @@ class MeshLoader : public QObject {
   // Blocks until the running load has delivered its result (tests, command-line screenshots).
   bool wait(int timeout_ms);
 
-  // The same work on the calling thread; throws InputError or Cancelled.
-  static std::unique_ptr<LoadedModel> load(
-      const std::filesystem::path& file, const std::optional<std::filesystem::path>& sidecar,
-      const std::function<bool(const char* stage, double fraction)>& progress);
-
  Q_SIGNALS:
   void progress(const QString& stage, double fraction);
-  void loaded(std::shared_ptr<glint::ui::LoadedModel> model);
+  void loaded(std::shared_ptr<glint::LoadedModel> model);
   void failed(const QString& file, const QString& reason);
   void cancelled();
 

@@ -15,27 +15,11 @@
 #include <QUndoStack>
 
 #include "glint/geometry/highlight_document.hpp"
-#include "glint/geometry/mesh_io.hpp"
-#include "glint/geometry/mesh_report.hpp"
-#include "glint/geometry/surface.hpp"
+#include "glint/geometry/open_model.hpp"
 
 #include "document/texture_store.hpp"
 
 namespace glint::ui {
-
-// What the loader hands over: a character ready to draw, and the sidecar found beside it.
-struct LoadedModel {
-  std::filesystem::path path;
-  std::unique_ptr<Surface> surface;
-  const CurvatureField* curvature = nullptr;  // owned by the surface
-  LoadReport report;
-  BoundingBox bounds;  // of the vertices faces use
-  std::string sha256;
-  double load_ms = 0, curvature_ms = 0;
-  std::optional<HighlightDocument> highlights;  // from the sidecar, when one was read
-  std::filesystem::path sidecar;                // where the document is saved
-  std::string sidecar_problem;                  // a sidecar existed but could not be used
-};
 
 class StudioDocument : public QObject {
   Q_OBJECT
