@@ -43,15 +43,18 @@ vec3 glint_halfway(vec3 p) {
   return len > 1e-6 ? s / len : vec3(0.0);
 }
 
-// The dominant direction of the tangent tensor in the plane orthogonal to n, signed to agree
-// with `reference` (principal_curvature() + orientation on the CPU).
+// The dominant direction of the tangent tensor plus glintTangentFallback times the reference's
+// own tensor, in the plane orthogonal to n, signed to agree with `reference`
+// (tangent_frame_from_tensor() on the CPU).
 vec3 glint_tangent_direction(vec3 diag, vec3 off, vec3 n, vec3 reference) {
+  vec3 r = reference - dot(reference, n) * n;
   float sgn = n.z >= 0.0 ? 1.0 : -1.0;
   float a = -1.0 / (sgn + n.z);
   float b = n.x * n.y * a;
   vec3 t1 = vec3(1.0 + sgn * n.x * n.x * a, sgn * b, -sgn * n.x);
   vec3 t2 = vec3(b, sgn + n.y * n.y * a, -n.y);
-  mat3 T = mat3(diag.x, off.x, off.y, off.x, diag.y, off.z, off.y, off.z, diag.z);
+  mat3 T = mat3(diag.x, off.x, off.y, off.x, diag.y, off.z, off.y, off.z, diag.z)
+           + glintTangentFallback * outerProduct(r, r);
   float qa = dot(t1, T * t1), qb = dot(t1, T * t2), qc = dot(t2, T * t2);
   float phi = (abs(qb) + abs(qa - qc) > 0.0) ? 0.5 * atan(2.0 * qb, qa - qc) : 0.0;
   vec3 d = cos(phi) * t1 + sin(phi) * t2;

@@ -37,7 +37,12 @@ SymmetricTensor direction_tensor(const glm::vec3& d) {
 TangentFrame tangent_frame_from_tensor(const SymmetricTensor& directions, const glm::vec3& normal,
                                        const glm::vec3& reference) {
   const glm::vec3 n = glm::normalize(normal);
-  glm::vec3 du = principal_curvature(directions, n).emin;  // eigenvector of the larger eigenvalue
+  const glm::vec3 r = reference - glm::dot(reference, n) * n;
+  const float w = kTangentFallbackWeight;
+  const SymmetricTensor t{directions.xx + w * r.x * r.x, directions.xy + w * r.x * r.y,
+                          directions.xz + w * r.x * r.z, directions.yy + w * r.y * r.y,
+                          directions.yz + w * r.y * r.z, directions.zz + w * r.z * r.z};
+  glm::vec3 du = principal_curvature(t, n).emin;  // eigenvector of the larger eigenvalue
   if (glm::dot(du, reference) < 0.f) du = -du;
   return {du, glm::cross(n, du)};
 }

@@ -1,5 +1,8 @@
 #include "glint/geometry/direction_field.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "glint/geometry/anjyo.hpp"
 #include "glint/geometry/curvature.hpp"
 
@@ -13,6 +16,29 @@ SymmetricTensor& operator+=(SymmetricTensor& a, const SymmetricTensor& b) {
 }
 
 }  // namespace
+
+double principal_direction_confidence(float kmin, float kmax, double length_scale) {
+  const double spread = double(kmax) - double(kmin);
+  const double size = std::abs(double(kmax)) + std::abs(double(kmin)) + 1.0 / length_scale;
+  const double a = size > 0.0 ? std::abs(spread) / size : 0.0;
+  const double t =
+      std::clamp((a - kUmbilicAnisotropy) / (kClearAnisotropy - kUmbilicAnisotropy), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+Array<glm::vec3> weighted_principal_directions(const CurvatureField& curvature,
+                                               double length_scale) {
+  const std::size_t n = curvature.principal.size();
+  Array<glm::vec3> directions(n);
+  const auto nv = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t v = 0; v < nv; ++v) {
+    const PrincipalCurvature& p = curvature.principal[v];
+    directions[v] =
+        float(std::sqrt(principal_direction_confidence(p.kmin, p.kmax, length_scale))) * p.emin;
+  }
+  return directions;
+}
 
 Array<glm::vec3> smooth_directions(const MeshTopology& topology, const Array<glm::vec3>& directions,
                                    const Array<glm::vec3>& normals, int iterations) {
@@ -35,8 +61,10 @@ Array<glm::vec3> smooth_directions(const MeshTopology& topology, const Array<glm
   }
   Array<glm::vec3> smoothed(n);
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t v = 0; v < nv; ++v)
-    smoothed[v] = principal_curvature(current[v], normals[v]).emin;
+  for (std::ptrdiff_t v = 0; v < nv; ++v) {
+    const PrincipalCurvature p = principal_curvature(current[v], normals[v]);
+    smoothed[v] = std::sqrt(std::max(0.f, p.kmax - p.kmin)) * p.emin;
+  }
   return smoothed;
 }
 

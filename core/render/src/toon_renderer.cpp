@@ -278,6 +278,7 @@ void ToonRenderer::State::update_uniforms() {
         glm::cross(glm::vec3(dop[0], dop[1], dop[2]), glm::vec3(up[0], up[1], up[2])));
   }
   u->SetUniform3f("glintTangentReference", &ref.x);
+  u->SetUniformf("glintTangentFallback", kTangentFallbackWeight);
 
   float color[kMaxRenderLayers][4] = {}, centre[kMaxRenderLayers][4] = {},
         right[kMaxRenderLayers][4] = {}, upv[kMaxRenderLayers][4] = {},
@@ -389,11 +390,10 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.polydata = detail::make_polydata(surface.mesh(), surface.vertex_normals(), s.origin);
   s.surface_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
   s.lines_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
-  Array<glm::vec3> directions(surface.mesh().vertex_count());
-  for (std::size_t v = 0; v < directions.size(); ++v)
-    directions[v] = curvature.principal[v].emin;
-  s.directions = smooth_directions(surface.topology(), directions, surface.vertex_normals(),
-                                   direction_smoothing);
+  const double size = glm::length(glm::dvec3(box.max) - glm::dvec3(box.min));
+  s.directions =
+      smooth_directions(surface.topology(), weighted_principal_directions(curvature, size),
+                        surface.vertex_normals(), direction_smoothing);
   detail::set_tangent_arrays(s.polydata, s.directions);
   s.tangent_source = TangentSource::PrincipalDirections;
   s.surface_mapper->SetInputData(s.polydata);

@@ -41,9 +41,16 @@ TangentFrame orthonormal_tangent_frame(const glm::vec3& normal, const glm::vec3&
 // vertices' directions disagree in sign (principal directions are lines, not arrows).
 SymmetricTensor direction_tensor(const glm::vec3& d);
 
-// The frame the renderer uses at a pixel: du is the dominant direction of the interpolated
-// direction tensor in the plane orthogonal to `normal`, turned to agree with `reference`
-// (the interpolated UV tangent, or a fixed direction for principal directions); dv = n × du.
+// The frame the renderer uses at a pixel: du is the dominant direction, in the plane orthogonal
+// to `normal`, of the interpolated direction tensor plus kTangentFallbackWeight times the
+// reference's own tensor, turned to agree with `reference` (the interpolated UV tangent, or the
+// camera's right vector for principal directions); dv = n × du. The per-vertex tensors carry
+// their confidence as their size (weighted_principal_directions()): where the curvature is
+// umbilic or flat and the principal directions are noise, they fade and the reference projected
+// into the tangent plane takes over, so the frame stays smooth where the operators act; where the
+// directions are clear (confidence 1) the reference turns du by at most about
+// kTangentFallbackWeight / 2 radians.
+inline constexpr float kTangentFallbackWeight = 0.05f;
 TangentFrame tangent_frame_from_tensor(const SymmetricTensor& directions, const glm::vec3& normal,
                                        const glm::vec3& reference);
 
