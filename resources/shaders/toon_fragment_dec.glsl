@@ -4,7 +4,7 @@
 //   tangent frame         anjyo.hpp        tangent_frame_from_tensor()
 //   Anjyo operators       anjyo.hpp        anjyo_halfway(), anjyo_coverage()
 //   projector             projector.hpp    projective_texcoord(), projector_covers()
-//   toon ramp             toon_ramp.hpp    ramp_color()
+//   toon ramp             toon_ramp.hpp    ramp_color(), shadow_band_end()
 // Uniforms are declared by VTK from the custom uniforms the renderer sets.
 in vec3 glintPositionMCVSOutput;
 in vec3 glintNormalMCVSOutput;
@@ -100,11 +100,12 @@ vec3 glint_blend(vec3 base, vec3 color, float alpha, int mode) {
 // (projector_covers(): inside the [0,1]² footprint, facing it, within the depth range). The
 // footprint test is arithmetic, not a clamp-to-border sampler, which costs llvmpipe twice as
 // much per lookup; and there are no branches, since llvmpipe pays for both sides anyway.
-void glint_projected_layer(int i, int blend, sampler2D highlight, vec4 q, inout vec3 color, inout float covered) {
+// `lit`: 1 where N·L is above the ramp's shadow band (shadow_band_end()), else 0.
+void glint_projected_layer(int i, int blend, sampler2D highlight, vec4 q, float lit, inout vec3 color, inout float covered) {
   vec4 texel = textureLod(highlight, q.xy, 0.0);  // no mipmaps: level 0, no derivatives
   vec2 from_centre = abs(q.xy - 0.5);
   float inside = float(max(from_centre.x, from_centre.y) <= 0.5 && q.w > 0.0 && abs(q.z) <= 1.0);
-  float alpha = texel.a * inside;
+  float alpha = texel.a * inside * lit;
   covered = max(covered, alpha);
   color = glint_blend(color, glintLayerColor[i].rgb * texel.rgb, alpha * glintLayerColor[i].a, blend);
 }

@@ -4,6 +4,7 @@
   if (gl_FrontFacing == false) { glintN = -glintN; }
   vec3 glintL = glintLight.w > 0.5 ? normalize(glintLight.xyz - glintP) : glintLight.xyz;
   float glintDiffuse = max(dot(glintN, glintL), 0.0);
+  float glintLit = float(dot(glintN, glintL) > glintShadowBandEnd);
   vec3 glintColor = glintBaseColor * texture(glintRamp, vec2(glintDiffuse, 0.5)).rgb;
   float glintCovered = 0.0;
 #if GLINT_HALFWAY
@@ -14,22 +15,22 @@
   vec3 glintDv = cross(glintN, glintDu);
 #endif
 #if GLINT_METHOD_0 == 1
-  glint_projected_layer(0, GLINT_BLEND_0, glintHighlight0, glintProjected0VSOutput, glintColor, glintCovered);
+  glint_projected_layer(0, GLINT_BLEND_0, glintHighlight0, glintProjected0VSOutput, glintLit, glintColor, glintCovered);
 #elif GLINT_METHOD_0 == 2
   glint_halfway_layer(0, GLINT_BLEND_0, glintN, glintH, glintDu, glintDv, glintColor, glintCovered);
 #endif
 #if GLINT_METHOD_1 == 1
-  glint_projected_layer(1, GLINT_BLEND_1, glintHighlight1, glintProjected1VSOutput, glintColor, glintCovered);
+  glint_projected_layer(1, GLINT_BLEND_1, glintHighlight1, glintProjected1VSOutput, glintLit, glintColor, glintCovered);
 #elif GLINT_METHOD_1 == 2
   glint_halfway_layer(1, GLINT_BLEND_1, glintN, glintH, glintDu, glintDv, glintColor, glintCovered);
 #endif
 #if GLINT_METHOD_2 == 1
-  glint_projected_layer(2, GLINT_BLEND_2, glintHighlight2, glintProjected2VSOutput, glintColor, glintCovered);
+  glint_projected_layer(2, GLINT_BLEND_2, glintHighlight2, glintProjected2VSOutput, glintLit, glintColor, glintCovered);
 #elif GLINT_METHOD_2 == 2
   glint_halfway_layer(2, GLINT_BLEND_2, glintN, glintH, glintDu, glintDv, glintColor, glintCovered);
 #endif
 #if GLINT_METHOD_3 == 1
-  glint_projected_layer(3, GLINT_BLEND_3, glintHighlight3, glintProjected3VSOutput, glintColor, glintCovered);
+  glint_projected_layer(3, GLINT_BLEND_3, glintHighlight3, glintProjected3VSOutput, glintLit, glintColor, glintCovered);
 #elif GLINT_METHOD_3 == 2
   glint_halfway_layer(3, GLINT_BLEND_3, glintN, glintH, glintDu, glintDv, glintColor, glintCovered);
 #endif

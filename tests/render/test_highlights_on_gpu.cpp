@@ -13,6 +13,7 @@
 
 #include "glint/geometry/maximal_intensity.hpp"
 #include "glint/geometry/projector.hpp"
+#include "glint/geometry/toon_ramp.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "image_compare.hpp"
@@ -102,6 +103,63 @@ TEST(ProjectedHighlight, OpaqueTextureCoversOnlyItsFootprint) {
       << "the texture's edge smeared over the sphere";
   // Only the footprint's one-pixel rim may differ (linear filtering against the border).
   EXPECT_GE(intersection_over_union(gpu, cpu), 0.95);
+}
+
+// A projected highlight near the terminator is cut where the toon ramp's shadow band begins
+// (N·L = shadow_band_end()), as the ramp's own band edge is: with light from the side, a large
+// opaque projector on a sphere reaches far across it, and nothing of it may show in the shadow.
+TEST(ProjectedHighlight, StopsWhereTheShadowBandBegins) {
+  const Surface s(make_icosphere(5, 1.0));
+  const CurvatureField& c = s.curvature({});
+  RenderedScene r(s, c, kSize, kSize, CameraSetup::orthographic({0, 0, 1}));
+  const glm::vec3 towards_light = glm::normalize(glm::vec3(1.f, 0.f, 0.1f));
+  const Illumination il{Light::directional(towards_light), r.scene.viewer()};
+  r.scene.set_light(il.light);
+  const ToonRamp ramp = builtin_ramp("two-band");
+  r.scene.set_ramp(ramp);
+  const float band_end = shadow_band_end(ramp);
+  ASSERT_GT(band_end, 0.1f);
+  MaximaFinder finder;
+  const auto& maxima = finder.find(s, il);
+  ASSERT_EQ(maxima.size(), 1u);
+  ProjectorOptions options;
+  options.sigma = 0.6;   // a wide footprint (its edge where N·N_max = 0.6, 53° out) ...
+  options.radius = 0.8;  // ... that reaches from N = H (47° from the light) past the band edge
+  RenderLayer layer;
+  layer.projector = make_projector(maxima[0], c, s, options);
+  const Image opaque = make_image(64, 64, 255, 255, 255, 255);
+  layer.texture = &opaque;
+  r.scene.set_layers({&layer, 1});
+  const Image gpu = r.render_mask();
+  const TriangleMesh& m = s.mesh();
+  // Where the footprint lies in the shadow band (away from the edge by a margin of N·L that
+  // is more than a pixel at this size), and where it lies in the lit band.
+  auto footprint_where = [&](auto condition) {
+    return rasterize_mask(m, r.raster(), [&](Index f, const glm::dvec3& b) {
+      const glm::uvec3 t = m.triangles[f];
+      glm::vec3 p(0.f), n(0.f);
+      for (int k = 0; k < 3; ++k) {
+        p += float(b[k]) * m.positions[t[k]];
+        n += float(b[k]) * s.vertex_normals()[t[k]];
+      }
+      n = glm::normalize(n);
+      return projector_covers(layer.projector, p, n) && condition(glm::dot(n, towards_light));
+    });
+  };
+  const Image shadowed = footprint_where([&](float nl) { return nl < band_end - 0.03f; });
+  const Image lit = footprint_where([&](float nl) { return nl > band_end + 0.03f; });
+  std::size_t in_shadow = 0, shown_in_shadow = 0, in_light = 0, shown_in_light = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      in_shadow += covered(shadowed, x, y);
+      shown_in_shadow += covered(shadowed, x, y) && covered(gpu, x, y);
+      in_light += covered(lit, x, y);
+      shown_in_light += covered(lit, x, y) && covered(gpu, x, y);
+    }
+  ASSERT_GT(in_shadow, 300u) << "the projector does not reach the shadow: no test";
+  EXPECT_EQ(shown_in_shadow, 0u);
+  EXPECT_GT(in_light, 300u);
+  EXPECT_GE(double(shown_in_light), 0.99 * double(in_light));  // the lit part is all there
 }
 
 // Each blend mode at the highlight's centre (texture alpha 1) against its formula, with the toon

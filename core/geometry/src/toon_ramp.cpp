@@ -41,4 +41,8 @@ glm::vec3 ramp_color(const ToonRamp& ramp, float n_dot_l) {
   return color;
 }
 
+float shadow_band_end(const ToonRamp& ramp) {
+  return ramp.bands.size() > 1 ? ramp.bands[1].start : 0.f;
+}
+
 }  // namespace glint

@@ -118,6 +118,7 @@ struct ToonRenderer::State {
 
   Light light = Light::directional({0.4f, 0.6f, 1.f});
   glm::vec3 base_color{0.93f, 0.78f, 0.66f};
+  float shadow_band_end = 0.f;  // of the ramp: projected highlights only above it
   glm::vec3 background{0.17f, 0.18f, 0.21f};
   std::vector<RenderLayer> layers;
   bool mask = false;
@@ -279,6 +280,7 @@ void ToonRenderer::State::update_uniforms() {
   }
   u->SetUniform3f("glintTangentReference", &ref.x);
   u->SetUniformf("glintTangentFallback", kTangentFallbackWeight);
+  u->SetUniformf("glintShadowBandEnd", shadow_band_end);
 
   float color[kMaxRenderLayers][4] = {}, centre[kMaxRenderLayers][4] = {},
         right[kMaxRenderLayers][4] = {}, upv[kMaxRenderLayers][4] = {},
@@ -450,6 +452,7 @@ void ToonRenderer::set_ramp(const ToonRamp& ramp) {
       p[k] = static_cast<std::uint8_t>(std::lround(std::clamp(c[k], 0.f, 1.f) * 255.f));
   }
   state_->ramp_texture->SetInputData(image_data(image));
+  state_->shadow_band_end = glint::shadow_band_end(ramp);
 }
 
 void ToonRenderer::set_layers(std::span<const RenderLayer> layers) {

@@ -32,4 +32,9 @@ ToonRamp make_ramp(const std::vector<float>& edges, const std::vector<glm::vec3>
 // The band colour for a diffuse value (clamped to [0, 1]).
 glm::vec3 ramp_color(const ToonRamp& ramp, float n_dot_l);
 
+// Where the shadow band ends: the second band's start (0 for a one-band ramp). A projected
+// highlight is drawn only where N·L exceeds it; its texture would otherwise reach across the
+// terminator into the darkest band, where no light falls in the picture.
+float shadow_band_end(const ToonRamp& ramp);
+
 }  // namespace glint
