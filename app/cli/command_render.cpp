@@ -215,7 +215,8 @@ int run_render(const Tokens& tokens, std::ostream& out) {
         });
     if (overlaps) continue;
     RenderLayer layer;
-    layer.projector = apply_offsets(frame, offsets);
+    layer.projector = fit_texture_aspect(apply_offsets(frame, offsets), texture.image.width,
+                                         texture.image.height);
     layer.texture = &texture.image;
     layer.color = highlight_colour;
     projective.push_back(layer);

@@ -132,6 +132,29 @@ TEST(CliRender, OffsetsMoveTheProjectedHighlight) {
   EXPECT_GT(std::abs(bx / nb - ax / na), 2.0) << "the highlights did not move";
 }
 
+// A wide texture is drawn at its aspect in every layer's footprint: the projector of each layer
+// keeps its width and halves its height against the same layers with a square texture, and the
+// JSON reports that frame (the one the texture is drawn with).
+TEST(CliRender, AWideTextureKeepsItsAspectInEveryFootprint) {
+  const std::string square = test_output_path("cli-texture-square.png"),
+                    wide = test_output_path("cli-texture-wide.png");
+  write_png(make_image(64, 64, 255, 255, 255, 255), square);
+  write_png(make_image(128, 64, 255, 255, 255, 255), wide);
+  const std::string common = "render " + model_path("cgal/bear.off").string() + kBear
+                             + "--size 240,240 --out /dev/null --json --texture ";
+  const CliRun a = run(common + square), b = run(common + wide);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  ASSERT_EQ(ja["layers"].size(), jb["layers"].size());
+  ASSERT_GT(ja["layers"].size(), 0u);
+  for (std::size_t i = 0; i < ja["layers"].size(); ++i) {
+    const auto sa = ja["layers"][i]["size"], sb = jb["layers"][i]["size"];
+    EXPECT_NEAR(sb[0].get<double>(), sa[0].get<double>(), 1e-6 * sa[0].get<double>()) << i;
+    EXPECT_NEAR(sb[1].get<double>(), 0.5 * sa[1].get<double>(), 1e-6 * sa[1].get<double>()) << i;
+  }
+}
+
 void expect_error_line(const CliRun& r, int status, const std::string& start) {
   EXPECT_EQ(r.status, status) << r.err;
   EXPECT_EQ(r.err.rfind("error: " + start, 0), 0u) << r.err;

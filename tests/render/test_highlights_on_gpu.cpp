@@ -162,6 +162,53 @@ TEST(ProjectedHighlight, StopsWhereTheShadowBandBegins) {
   EXPECT_GE(double(shown_in_light), 0.99 * double(in_light));  // the lit part is all there
 }
 
+// A wide or tall texture keeps its aspect in the footprint: on a sphere lit and seen head-on the
+// automatic footprint is square, so an opaque 2:1 texture covers a 2:1 patch and a 1:2 one a
+// 1:2 patch, both as wide (or tall) as the square one.
+TEST(ProjectedHighlight, KeepsTheTexturesAspect) {
+  const Surface s(make_icosphere(5, 1.0));
+  const CurvatureField& c = s.curvature({});
+  RenderedScene r(s, c, kSize, kSize, CameraSetup::orthographic({0, 0, 1}));
+  const Illumination il{Light::directional({0.f, 0.f, 1.f}), r.scene.viewer()};
+  r.scene.set_light(il.light);
+  MaximaFinder finder;
+  const auto& maxima = finder.find(s, il);
+  ASSERT_EQ(maxima.size(), 1u);
+  ProjectorOptions options;
+  options.radius = 0.5;  // s = (2/κ)√(1 − σ²) ≈ 0.87: about 60 pixels
+  ProjectorFrame automatic = make_projector(maxima[0], c, s, options);
+  ASSERT_NEAR(automatic.size.x, automatic.size.y, 0.02 * automatic.size.x);
+  // e_min is any tangent direction on a sphere: turn the frame to the screen's axes to read
+  // its sides off the image.
+  automatic.right = {1, 0, 0};
+  automatic.up = {0, 1, 0};
+  auto extent = [&](int width, int height) {
+    const Image texture = make_image(width, height, 255, 255, 255, 255);
+    RenderLayer layer;
+    layer.projector = fit_texture_aspect(automatic, width, height);
+    layer.texture = &texture;
+    r.scene.set_layers({&layer, 1});
+    const Image mask = r.render_mask();
+    int x0 = kSize, x1 = -1, y0 = kSize, y1 = -1;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x)
+        if (covered(mask, x, y)) {
+          x0 = std::min(x0, x), x1 = std::max(x1, x);
+          y0 = std::min(y0, y), y1 = std::max(y1, y);
+        }
+    return glm::dvec2(x1 - x0 + 1, y1 - y0 + 1);
+  };
+  const glm::dvec2 square = extent(64, 64), wide = extent(128, 64), tall = extent(64, 128);
+  // Projector and camera both look along −z: the footprint reaches the image undistorted, to
+  // a pixel at each edge.
+  ASSERT_GT(square.x, 50.0);
+  EXPECT_NEAR(square.x / square.y, 1.0, 2.0 / square.y);
+  EXPECT_NEAR(wide.x / wide.y, 2.0, 4.0 / wide.y);
+  EXPECT_NEAR(tall.x / tall.y, 0.5, 1.0 / tall.y);
+  EXPECT_NEAR(wide.x, square.x, 1.0);  // the longer side spans the footprint
+  EXPECT_NEAR(tall.y, square.y, 1.0);
+}
+
 // Each blend mode at the highlight's centre (texture alpha 1) against its formula, with the toon
 // colour under it taken from the same pixel rendered without the layer.
 TEST(ProjectedHighlight, BlendModesFollowTheirFormulas) {

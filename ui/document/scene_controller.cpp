@@ -110,8 +110,12 @@ void SceneController::prepare_frame() {
     r.blend = l.blend;
     if (l.method == HighlightMethod::ProjectedTexture) {
       if (!solved_[i].found) continue;  // no maximum in the region for this light and view
-      r.projector = solved_[i].frame;
       r.texture = document_.textures().find(l.texture);
+      // The gizmo reads solved_: it shows the frame the texture is drawn with.
+      if (r.texture)
+        solved_[i].frame =
+            fit_texture_aspect(solved_[i].frame, r.texture->width, r.texture->height);
+      r.projector = solved_[i].frame;
       r.texture_version = document_.textures().version(l.texture);
     } else {
       r.anjyo = l.anjyo;

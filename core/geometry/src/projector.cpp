@@ -97,4 +97,14 @@ void projective_texcoords(const ProjectorFrame& frame, const Array<glm::vec3>& p
   }
 }
 
+ProjectorFrame fit_texture_aspect(const ProjectorFrame& frame, int width, int height) {
+  ProjectorFrame fitted = frame;
+  if (width <= 0 || height <= 0 || width == height) return fitted;
+  if (width > height)
+    fitted.size.y *= float(height) / float(width);
+  else
+    fitted.size.x *= float(width) / float(height);
+  return fitted;
+}
+
 }  // namespace glint

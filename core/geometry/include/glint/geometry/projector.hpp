@@ -69,6 +69,13 @@ struct ProjectorOffsets {
 
 ProjectorFrame apply_offsets(const ProjectorFrame& frame, const ProjectorOffsets& offsets);
 
+// The frame a width × height texture is projected with: the texture keeps its aspect inside the
+// footprint, its longer side across the footprint's side, the other shortened (s_v · h/w for a
+// wide texture, s_u · w/h for a tall one). The curvature's stretch of the footprint stays; a
+// square texture, or a size that is not positive, leaves the frame as it is. Gizmo, renderer
+// and exports all use this frame.
+ProjectorFrame fit_texture_aspect(const ProjectorFrame& frame, int width, int height);
+
 // Texture coordinates u = (p − c)·right / s_u + ½, v = (p − c)·up / s_v + ½, the single CPU
 // definition of the projection (the shader mirrors it).
 glm::vec2 projective_texcoord(const ProjectorFrame& frame, const glm::vec3& p);
