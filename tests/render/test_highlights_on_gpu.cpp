@@ -209,6 +209,32 @@ TEST(ProjectedHighlight, KeepsTheTexturesAspect) {
   EXPECT_NEAR(tall.y, square.y, 1.0);
 }
 
+// A texture larger than the renderer draws (kMaxDisplayTextureSide) is drawn from its reduced
+// copy: a 4096² disc covers the pixels the same disc at 1024² covers.
+TEST(ProjectedHighlight, ALargeTextureDrawsLikeASmallOne) {
+  const Surface s(make_icosphere(5, 1.0));
+  const CurvatureField& c = s.curvature({});
+  RenderedScene r(s, c, kSize, kSize, CameraSetup::orthographic({0, 0, 1}));
+  const Illumination il{Light::directional({0.2f, 0.1f, 1.f}), r.scene.viewer()};
+  r.scene.set_light(il.light);
+  MaximaFinder finder;
+  const auto& maxima = finder.find(s, il);
+  ASSERT_EQ(maxima.size(), 1u);
+  ProjectorOptions options;
+  options.radius = 0.4;
+  RenderLayer layer;
+  layer.projector = make_projector(maxima[0], c, s, options);
+  auto draw = [&](const Image& texture) {
+    layer.texture = &texture;
+    r.scene.set_layers({&layer, 1});
+    return r.render_mask();
+  };
+  const Image large = draw(make_builtin_texture("disc", 2 * kMaxDisplayTextureSide));
+  const Image small = draw(make_builtin_texture("disc", 1024));
+  EXPECT_GT(covered_pixels(small), 500u);
+  EXPECT_GE(intersection_over_union(large, small), 0.99);
+}
+
 // Each blend mode at the highlight's centre (texture alpha 1) against its formula, with the toon
 // colour under it taken from the same pixel rendered without the layer.
 TEST(ProjectedHighlight, BlendModesFollowTheirFormulas) {

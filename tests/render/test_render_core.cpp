@@ -221,6 +221,50 @@ TEST(Png, TextChunksDoNotChangeThePixels) {
   std::filesystem::remove(file);
 }
 
+// The renderer's copy of a large texture: the smallest whole factor that fits, box averages
+// with colour weighted by alpha, partial boxes at the right and bottom edges.
+TEST(ReducedCopy, AveragesBoxesOfTheSmallestFactorThatFits) {
+  Image image = make_image(4100, 7, 0, 0, 0, 0);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      std::uint8_t* p = image.pixel(x, y);
+      p[0] = std::uint8_t(x % 3 == 0 ? 255 : 0);  // one red pixel in each box of three
+      p[1] = std::uint8_t(30 * y);
+      p[2] = 90;
+      p[3] = 255;
+    }
+  const Image small = reduced_copy(image, 2048);
+  // ⌈4100 / 2048⌉ = 3: 1367 × 3 pixels, the last column from 2 source columns, the last row
+  // from 1 source row.
+  ASSERT_EQ(small.width, 1367);
+  ASSERT_EQ(small.height, 3);
+  EXPECT_EQ(small.pixel(0, 0)[0], 85);  // 255 / 3
+  EXPECT_EQ(small.pixel(0, 0)[1], 30);  // rows 0, 1, 2: (0 + 30 + 60) / 3
+  EXPECT_EQ(small.pixel(0, 0)[2], 90);
+  EXPECT_EQ(small.pixel(0, 0)[3], 255);
+  EXPECT_EQ(small.pixel(1366, 0)[0], 128);  // columns 4098 (red) and 4099: 255 / 2, rounded
+  EXPECT_EQ(small.pixel(5, 2)[1], 180);     // the last row alone: row 6
+  // Already small enough: the same image.
+  const Image same = reduced_copy(small, 2048);
+  EXPECT_EQ(same.width, small.width);
+  EXPECT_EQ(same.rgba, small.rgba);
+}
+
+TEST(ReducedCopy, TransparentPixelsLendNoColour) {
+  Image image = make_image(4, 2, 0, 0, 0, 0);  // transparent black
+  for (int y = 0; y < 2; ++y) {
+    std::uint8_t* p = image.pixel(0, y);
+    p[0] = p[1] = p[2] = p[3] = 255;  // opaque white in the first column
+  }
+  const Image small = reduced_copy(image, 2);  // factor 2: 2 × 1
+  ASSERT_EQ(small.width, 2);
+  ASSERT_EQ(small.height, 1);
+  const std::uint8_t* p = small.pixel(0, 0);
+  EXPECT_EQ(p[0], 255);  // white at half coverage, not grey
+  EXPECT_EQ(p[3], 128);
+  EXPECT_EQ(small.pixel(1, 0)[3], 0);
+}
+
 TEST(BuiltinTextures, EveryShapeIsCrispAndCentred) {
   ASSERT_EQ(builtin_texture_names().size(), 11u);
   for (const std::string& name : builtin_texture_names()) {

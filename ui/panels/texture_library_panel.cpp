@@ -42,7 +42,10 @@ QImage texture_preview(const Image& image, int size) {
       painter.fillRect(x, y, cell, cell,
                        ((x / cell + y / cell) % 2) ? QColor(58, 60, 66) : QColor(44, 46, 51));
   painter.setRenderHint(QPainter::SmoothPixmapTransform);
-  painter.drawImage(QRect(0, 0, size, size), to_qimage(image));
+  // Drawn straight from the image's pixels: a copy of an 8192² import is 256 MB.
+  if (image.width > 0 && image.height > 0)
+    painter.drawImage(QRect(0, 0, size, size), QImage(image.rgba.data(), image.width, image.height,
+                                                      image.width * 4, QImage::Format_RGBA8888));
   return out;
 }
 

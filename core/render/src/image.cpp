@@ -140,4 +140,29 @@ void write_png(const Image& image, const std::filesystem::path& file) {
       file, [&](std::ostream& out) { out.write(encoded.data(), std::streamsize(encoded.size())); });
 }
 
+Image reduced_copy(const Image& image, int max_side) {
+  const int longest = std::max(image.width, image.height);
+  if (max_side <= 0 || longest <= max_side) return image;
+  const int k = (longest + max_side - 1) / max_side;
+  const int w = (image.width + k - 1) / k, h = (image.height + k - 1) / k;
+  Image out = make_image(w, h, 0, 0, 0, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint64_t alpha = 0, count = 0, rgb[3] = {0, 0, 0};
+      for (int sy = y * k; sy < std::min(image.height, (y + 1) * k); ++sy)
+        for (int sx = x * k; sx < std::min(image.width, (x + 1) * k); ++sx) {
+          const std::uint8_t* p = image.pixel(sx, sy);
+          for (int c = 0; c < 3; ++c)
+            rgb[c] += std::uint64_t(p[c]) * p[3];
+          alpha += p[3];
+          ++count;
+        }
+      std::uint8_t* q = out.pixel(x, y);
+      for (int c = 0; c < 3; ++c)
+        q[c] = alpha ? std::uint8_t((rgb[c] + alpha / 2) / alpha) : 0;
+      q[3] = std::uint8_t((alpha + count / 2) / count);
+    }
+  return out;
+}
+
 }  // namespace glint

@@ -219,7 +219,9 @@ void ToonRenderer::State::upload_layer_textures() {
       version = layers[std::size_t(i)].texture_version;
     }
     if (uploaded[std::size_t(i)] == wanted && uploaded_version[std::size_t(i)] == version) continue;
-    layer_textures[std::size_t(i)]->SetInputData(image_data(*wanted));
+    const bool large = std::max(wanted->width, wanted->height) > kMaxDisplayTextureSide;
+    layer_textures[std::size_t(i)]->SetInputData(
+        image_data(large ? reduced_copy(*wanted, kMaxDisplayTextureSide) : *wanted));
     uploaded[std::size_t(i)] = wanted;
     uploaded_version[std::size_t(i)] = version;
   }

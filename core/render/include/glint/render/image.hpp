@@ -28,6 +28,18 @@ Image make_image(int width, int height, std::uint8_t r = 0, std::uint8_t g = 0, 
 // Largest side accepted on input (a highlight texture is never this large).
 inline constexpr int kMaxImageSide = 8192;
 
+// Largest side of a texture as the renderer draws it. A highlight covers a few hundred pixels
+// on screen; an 8192² import drawn at full size cost seconds and gigabytes (the GL copy, VTK's
+// copy, the sampler's misses) for nothing visible. The document keeps the full image for
+// painting and saving; the renderer uploads reduced_copy(image, kMaxDisplayTextureSide).
+inline constexpr int kMaxDisplayTextureSide = 2048;
+
+// The image shrunk by the smallest whole factor k that brings both sides to ≤ max_side: each
+// pixel the average of a k × k box (clipped at the right and bottom edges), colour weighted by
+// alpha so transparent pixels lend no colour to the edge. An image already small enough comes
+// back as it is.
+Image reduced_copy(const Image& image, int max_side);
+
 // `has_alpha`, when given, says whether the file had an alpha channel (or transparency); without
 // one every pixel reads as opaque.
 Image read_png(const std::filesystem::path& file, bool* has_alpha = nullptr);
