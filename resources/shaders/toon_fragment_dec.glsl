@@ -110,10 +110,10 @@ void glint_projected_layer(int i, int blend, sampler2D highlight, vec4 q, float 
   color = glint_blend(color, glintLayerColor[i].rgb * texel.rgb, alpha * glintLayerColor[i].a, blend);
 }
 
-// A halfway-vector layer over `color` (Anjyo & Hiramitsu).
-void glint_halfway_layer(int i, int blend, vec3 n, vec3 h, vec3 du, vec3 dv, inout vec3 color, inout float covered) {
+// A halfway-vector layer over `color` (Anjyo & Hiramitsu); `inside`: 1 on the layer's region.
+void glint_halfway_layer(int i, int blend, vec3 n, vec3 h, vec3 du, vec3 dv, float inside, inout vec3 color, inout float covered) {
   vec3 edited = glint_anjyo(h, n, du, dv, glintAnjyoA[i], glintAnjyoB[i], glintAnjyoC[i].x);
-  float alpha = glint_coverage(dot(n, edited), glintAnjyoC[i].y, glintAnjyoC[i].z);
+  float alpha = glint_coverage(dot(n, edited), glintAnjyoC[i].y, glintAnjyoC[i].z) * inside;
   covered = max(covered, alpha);
   color = glint_blend(color, glintLayerColor[i].rgb, alpha * glintLayerColor[i].a, blend);
 }

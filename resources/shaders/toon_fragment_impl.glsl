@@ -13,26 +13,34 @@
   vec3 glintReference = glintTangentMode == 1 ? glintTangentVSOutput : glintTangentReference;
   vec3 glintDu = glint_tangent_direction(glintTensorDiagVSOutput, glintTensorOffVSOutput, glintN, glintReference);
   vec3 glintDv = cross(glintN, glintDu);
+#if GLINT_REGIONS
+  // Each face's texel holds, per layer slot, whether the face is in that layer's region.
+  ivec2 glintRegionSize = textureSize(glintRegionMask, 0);
+  vec4 glintRegion = step(vec4(0.5), texelFetch(glintRegionMask,
+      ivec2(gl_PrimitiveID % glintRegionSize.x, gl_PrimitiveID / glintRegionSize.x), 0));
+#else
+  vec4 glintRegion = vec4(1.0);
+#endif
 #endif
 #if GLINT_METHOD_0 == 1
   glint_projected_layer(0, GLINT_BLEND_0, glintHighlight0, glintProjected0VSOutput, glintLit, glintColor, glintCovered);
 #elif GLINT_METHOD_0 == 2
-  glint_halfway_layer(0, GLINT_BLEND_0, glintN, glintH, glintDu, glintDv, glintColor, glintCovered);
+  glint_halfway_layer(0, GLINT_BLEND_0, glintN, glintH, glintDu, glintDv, glintRegion[0], glintColor, glintCovered);
 #endif
 #if GLINT_METHOD_1 == 1
   glint_projected_layer(1, GLINT_BLEND_1, glintHighlight1, glintProjected1VSOutput, glintLit, glintColor, glintCovered);
 #elif GLINT_METHOD_1 == 2
-  glint_halfway_layer(1, GLINT_BLEND_1, glintN, glintH, glintDu, glintDv, glintColor, glintCovered);
+  glint_halfway_layer(1, GLINT_BLEND_1, glintN, glintH, glintDu, glintDv, glintRegion[1], glintColor, glintCovered);
 #endif
 #if GLINT_METHOD_2 == 1
   glint_projected_layer(2, GLINT_BLEND_2, glintHighlight2, glintProjected2VSOutput, glintLit, glintColor, glintCovered);
 #elif GLINT_METHOD_2 == 2
-  glint_halfway_layer(2, GLINT_BLEND_2, glintN, glintH, glintDu, glintDv, glintColor, glintCovered);
+  glint_halfway_layer(2, GLINT_BLEND_2, glintN, glintH, glintDu, glintDv, glintRegion[2], glintColor, glintCovered);
 #endif
 #if GLINT_METHOD_3 == 1
   glint_projected_layer(3, GLINT_BLEND_3, glintHighlight3, glintProjected3VSOutput, glintLit, glintColor, glintCovered);
 #elif GLINT_METHOD_3 == 2
-  glint_halfway_layer(3, GLINT_BLEND_3, glintN, glintH, glintDu, glintDv, glintColor, glintCovered);
+  glint_halfway_layer(3, GLINT_BLEND_3, glintN, glintH, glintDu, glintDv, glintRegion[3], glintColor, glintCovered);
 #endif
   if (glintMaskMode == 1) {
     glintColor = vec3(glintCovered > 0.5 ? 1.0 : 0.0);

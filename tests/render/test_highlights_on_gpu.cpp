@@ -2,6 +2,7 @@
 // the maximum, and the halfway-vector highlight covers the same pixels as the CPU reference
 // (anjyo_halfway() evaluated per pixel by a reference rasterizer) to IoU ≥ 0.98.
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -11,6 +12,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include "glint/geometry/halfway.hpp"
 #include "glint/geometry/maximal_intensity.hpp"
 #include "glint/geometry/projector.hpp"
 #include "glint/geometry/toon_ramp.hpp"
@@ -371,6 +373,55 @@ double gpu_cpu_iou(const Surface& s, const CurvatureField& c, const Array<glm::v
     write_png(cpu, test_output_path("anjyo-" + name + "-cpu.png"));
   }
   return iou;
+}
+
+// A halfway-vector layer lights its region's faces only: the left half of a sphere's faces,
+// with a highlight wide enough to cover both halves, against the CPU reference restricted to
+// the same faces.
+TEST(HalfwayVectorLayer, LightsOnlyItsRegion) {
+  const Surface s(make_icosphere(5, 1.0));
+  RenderedScene r(s, s.curvature({}), kSize, kSize, CameraSetup::orthographic({0, 0, 1}));
+  const Light light = Light::directional({0.f, 0.f, 1.f});
+  r.scene.set_light(light);
+  const TriangleMesh& m = s.mesh();
+  LayerRegion left;
+  left.kind = LayerRegion::Kind::Faces;
+  for (std::uint32_t f = 0; f < m.face_count(); ++f) {
+    const glm::uvec3 t = m.triangles[f];
+    if (m.positions[t[0]].x + m.positions[t[1]].x + m.positions[t[2]].x < 0.f)
+      left.faces.push_back(f);
+  }
+  RenderLayer layer;
+  layer.method = HighlightMethod::HalfwayVector;
+  layer.threshold = 0.8f;
+  layer.region = &left;
+  r.scene.set_layers({&layer, 1});
+  const Image gpu = r.render_mask();
+  const Illumination il{light, r.scene.viewer()};
+  auto in_left = [&](Index f) {
+    return std::binary_search(left.faces.begin(), left.faces.end(), f);
+  };
+  auto reference = [&](bool with_region) {
+    return rasterize_mask(m, r.raster(), [&](Index f, const glm::dvec3& b) {
+      const glm::uvec3 t = m.triangles[f];
+      glm::vec3 p(0.f), n(0.f);
+      for (int k = 0; k < 3; ++k) {
+        p += float(b[k]) * m.positions[t[k]];
+        n += float(b[k]) * s.vertex_normals()[t[k]];
+      }
+      n = glm::normalize(n);
+      const bool lit = glm::dot(n, halfway_vector(il, p)) > layer.threshold;
+      return lit && (!with_region || in_left(f));
+    });
+  };
+  const Image cpu = reference(true), whole = reference(false);
+  EXPECT_GT(covered_pixels(whole), 2 * covered_pixels(cpu) - 200) << "the spot spans both halves";
+  EXPECT_GT(covered_pixels(cpu), 1000u);
+  EXPECT_GE(intersection_over_union(gpu, cpu), 0.98);
+  // Without the region the whole spot is back.
+  layer.region = nullptr;
+  r.scene.set_layers({&layer, 1});
+  EXPECT_GE(intersection_over_union(r.render_mask(), whole), 0.98);
 }
 
 class AnjyoOnGpu : public ::testing::TestWithParam<OperatorCase> {};

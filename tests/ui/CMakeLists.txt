@@ -29,6 +29,7 @@ set(glint_ui_test_functions
   cancellingALoadKeepsTheDocument
   commandLineHelpErrorsAndScreenshot
   compareViewMeasuresCoverage
+  compareHalfwayPaneHonoursTheRegion
   zoomAndReopenKeepTheModelInView
   savedFilesStayBelowTheDocument
   saveAfterTheTexturesFolderVanishedWritesEveryTexture

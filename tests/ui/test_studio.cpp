@@ -650,6 +650,40 @@ class StudioTest : public QObject {
     QVERIFY(f.window().compare_view()->last()->halfway_pixels > halfway);
   }
 
+  // The compare view's halfway-vector pane honours the layer's region: with a region of the
+  // faces left of the bear's middle, its highlight covers only the part of the whole-model
+  // highlight that lies there (it lit the body outside a head region).
+  void compareHalfwayPaneHonoursTheRegion() {
+    StudioFixture f;
+    QVERIFY(open_bear(f));
+    f.document().edit_layer(0, "Threshold", [](HighlightLayer& l) { l.threshold = 0.8f; });
+    f.window().set_compare(true);
+    QApplication::processEvents();
+    f.window().compare_view()->measure();
+    const std::size_t whole = f.window().compare_view()->last()->halfway_pixels;
+    QVERIFY(whole > 500);
+    const TriangleMesh& m = f.document().surface().mesh();
+    const BoundingBox box = bounding_box(m);
+    const float middle = 0.5f * (box.min.x + box.max.x);
+    f.document().edit_layer(0, "Paint Region", [&](HighlightLayer& l) {
+      l.region.kind = LayerRegion::Kind::Faces;
+      l.region.faces.clear();
+      for (std::uint32_t face = 0; face < m.face_count(); ++face) {
+        const glm::uvec3 t = m.triangles[face];
+        if (m.positions[t[0]].x + m.positions[t[1]].x + m.positions[t[2]].x < 3.f * middle)
+          l.region.faces.push_back(face);
+      }
+    });
+    f.window().compare_view()->measure();
+    const std::size_t left = f.window().compare_view()->last()->halfway_pixels;
+    QVERIFY2(left > 50, "the region's part of the highlight is gone");
+    QVERIFY2(left < whole * 3 / 4,
+             qPrintable(QString("region %1 of whole %2").arg(left).arg(whole)));
+    f.document().undo_stack()->undo();
+    f.window().compare_view()->measure();
+    QCOMPARE(f.window().compare_view()->last()->halfway_pixels, whole);
+  }
+
   // Not a check: writes the screenshots in docs/images when GLINT_DOC_SCREENSHOTS names a folder
   // (scripts/make-screenshots.sh), by doing what an artist would do.
   // Wheel zoom in and out over the model, in three units, then a document opened inside the

@@ -121,6 +121,7 @@ void SceneController::prepare_frame() {
       r.anjyo = l.anjyo;
       r.threshold = l.threshold;
       r.softness = l.softness;
+      r.region = &l.region;
     }
     if (int(render_layers_.size()) == kMaxRenderLayers) {
       ++not_drawn_;

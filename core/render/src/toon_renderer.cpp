@@ -126,8 +126,17 @@ struct ToonRenderer::State {
   bool fixed_reference = false;
   glm::vec3 reference{1.f, 0.f, 0.f};
 
+  // Which faces each slot's halfway-vector layer may light: one texel per face (RGBA: a channel
+  // per slot), read in the fragment shader at gl_PrimitiveID.
+  vtkSmartPointer<vtkTexture> region_texture;
+  std::array<LayerRegion, kMaxRenderLayers> uploaded_regions{};
+  bool regions_uploaded = false;
+  bool any_region = false;
+  void upload_regions();
+
   std::array<int, kMaxRenderLayers> installed_methods{};
   std::array<int, kMaxRenderLayers> installed_blends{};
+  bool installed_regions = false;
   bool shaders_installed = false;
   std::array<int, kMaxRenderLayers> layer_methods() const;
   std::array<int, kMaxRenderLayers> layer_blends() const;
@@ -161,7 +170,9 @@ std::array<int, kMaxRenderLayers> ToonRenderer::State::layer_blends() const {
 void ToonRenderer::State::install_shaders() {
   const std::array<int, kMaxRenderLayers> methods = layer_methods();
   const std::array<int, kMaxRenderLayers> blends = layer_blends();
-  if (shaders_installed && methods == installed_methods && blends == installed_blends) return;
+  if (shaders_installed && methods == installed_methods && blends == installed_blends
+      && installed_regions == any_region)
+    return;
   std::string defines;
   bool halfway = false;
   for (int k = 0; k < kMaxRenderLayers; ++k) {
@@ -172,6 +183,7 @@ void ToonRenderer::State::install_shaders() {
     halfway |= methods[std::size_t(k)] == 2;
   }
   defines += std::string("#define GLINT_HALFWAY ") + (halfway ? "1" : "0") + "\n";
+  defines += std::string("#define GLINT_REGIONS ") + (halfway && any_region ? "1" : "0") + "\n";
   vtkShaderProperty* sp = surface_actor->GetShaderProperty();
   sp->ClearAllShaderReplacements();
   sp->AddVertexShaderReplacement("//VTK::Normal::Dec", true,
@@ -188,6 +200,7 @@ void ToonRenderer::State::install_shaders() {
   sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, shaders::toon_fragment_impl, false);
   installed_methods = methods;
   installed_blends = blends;
+  installed_regions = any_region;
   shaders_installed = true;
   map_tangent_attributes();
 }
@@ -225,6 +238,48 @@ void ToonRenderer::State::upload_layer_textures() {
     uploaded[std::size_t(i)] = wanted;
     uploaded_version[std::size_t(i)] = version;
   }
+}
+
+// Texel (f mod W, f / W) holds face f; W = kRegionTextureWidth. A slot without a region (or
+// whose layer is not a halfway-vector one) is 255 everywhere.
+constexpr int kRegionTextureWidth = 4096;
+
+void ToonRenderer::State::upload_regions() {
+  std::array<LayerRegion, kMaxRenderLayers> wanted{};
+  bool any = false;
+  for (std::size_t i = 0; i < layers.size() && i < wanted.size(); ++i)
+    if (layers[i].method == HighlightMethod::HalfwayVector && layers[i].region
+        && layers[i].region->kind != LayerRegion::Kind::Whole) {
+      wanted[i] = *layers[i].region;
+      any = true;
+    }
+  any_region = any;
+  if (regions_uploaded && wanted == uploaded_regions) return;
+  const std::size_t nf = surface ? surface->mesh().face_count() : 0;
+  const int width = int(std::clamp<std::size_t>(nf, 1, kRegionTextureWidth));
+  const int height = int(std::max<std::size_t>(1, (nf + width - 1) / std::size_t(width)));
+  auto data = vtkSmartPointer<vtkImageData>::New();
+  data->SetDimensions(width, height, 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  auto* texels = static_cast<unsigned char*>(data->GetScalarPointer());
+  std::memset(texels, 255, std::size_t(width) * std::size_t(height) * 4);
+  for (std::size_t k = 0; k < wanted.size() && surface; ++k) {
+    const LayerRegion& region = wanted[k];
+    if (region.kind == LayerRegion::Kind::Whole) continue;
+    for (std::size_t f = 0; f < nf; ++f)
+      texels[f * 4 + k] = 0;
+    if (region.kind == LayerRegion::Kind::Component) {
+      const auto& component = surface->topology().face_component;
+      for (std::size_t f = 0; f < nf; ++f)
+        if (component[f] == region.component) texels[f * 4 + k] = 255;
+    } else {
+      for (const std::uint32_t f : region.faces)
+        if (f < nf) texels[std::size_t(f) * 4 + k] = 255;
+    }
+  }
+  region_texture->SetInputData(data);
+  uploaded_regions = wanted;
+  regions_uploaded = true;
 }
 
 void ToonRenderer::State::update_silhouettes() {
@@ -349,6 +404,8 @@ ToonRenderer::ToonRenderer() : state_(std::make_unique<State>()) {
   s.surface_mapper->SetResolveCoincidentTopologyToPolygonOffset();
   s.surface_mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(1.0, 2.0);
   s.surface_actor->GetProperty()->SetTexture("glintRamp", s.ramp_texture);
+  s.region_texture = make_texture(false);
+  s.surface_actor->GetProperty()->SetTexture("glintRegionMask", s.region_texture);
   for (int i = 0; i < kMaxRenderLayers; ++i)
     s.surface_actor->GetProperty()->SetTexture(("glintHighlight" + std::to_string(i)).c_str(),
                                                s.layer_textures[std::size_t(i)]);
@@ -366,6 +423,7 @@ ToonRenderer::ToonRenderer() : state_(std::make_unique<State>()) {
   set_ramp(builtin_ramp("two-band"));
   set_silhouettes(s.style);
   s.upload_layer_textures();
+  s.upload_regions();
   s.update_uniforms();
   s.before_render->SetClientData(this);
   s.before_render->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
@@ -414,6 +472,8 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.silhouettes = std::make_unique<SilhouetteExtractor>(surface.mesh(), surface.topology(),
                                                         surface.face_normals(), options);
   s.silhouettes_dirty = true;
+  s.regions_uploaded = false;  // one texel per face of this mesh
+  s.upload_regions();
 }
 
 void ToonRenderer::set_tangents(const Array<glm::vec3>& tangents) {
@@ -462,6 +522,7 @@ void ToonRenderer::set_layers(std::span<const RenderLayer> layers) {
     throw std::invalid_argument("at most " + std::to_string(kMaxRenderLayers)
                                 + " highlight layers");
   state_->layers.assign(layers.begin(), layers.end());
+  state_->upload_regions();
   state_->install_shaders();
   state_->upload_layer_textures();
 }

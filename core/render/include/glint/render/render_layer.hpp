@@ -21,6 +21,9 @@ struct RenderLayer {
   AnjyoParams anjyo;                  // halfway vector: the operators
   float threshold = 0.9f;             // halfway vector: lit where N·H' > threshold
   float softness = 0.f;               // halfway vector: smooth band around the threshold
+  // Halfway vector: lit only on the region's faces (null or Whole: everywhere). Read during
+  // set_layers() only.
+  const LayerRegion* region = nullptr;
   glm::vec3 color{1.f};
   float intensity = 1.f;
   BlendMode blend = BlendMode::Normal;
