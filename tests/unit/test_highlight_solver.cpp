@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "glint/geometry/highlight_solver.hpp"
+#include "glint/geometry/mesh_io.hpp"
 
+#include "models.hpp"
 #include "shapes.hpp"
 
 namespace glint {
@@ -135,6 +137,58 @@ TEST(HighlightSolver, TheChoiceDependsOnTheDocumentLightAndViewerOnly) {
     ASSERT_TRUE(again.found);
     EXPECT_EQ(again.maximum.face, expected.maximum.face) << "start " << start;
     EXPECT_EQ(again.frame.center, expected.frame.center) << "start " << start;
+  }
+}
+
+// Two whole-model layers without anchors take the two spheres' maxima, one each (the first in
+// document order the broader, i.e. either: both spheres are alike, so the lower face decides),
+// instead of stacking two stars on one; a third has no free maximum left and shares one. An
+// anchored layer keeps its maximum and the unanchored one moves off it.
+TEST(HighlightSolver, LayersWithoutAnchorsShowDifferentMaxima) {
+  Scene scene;
+  scene.document.layers = {HighlightLayer{}, HighlightLayer{}};
+  const auto solved = scene.solver.solve(scene.document, scene.viewer);
+  ASSERT_TRUE(solved[0].found && solved[1].found);
+  EXPECT_NE(solved[0].frame.center.x > 2.f, solved[1].frame.center.x > 2.f);
+  for (const SolvedLayer& s : solved) {
+    const glm::vec3 centre = s.frame.center.x > 2.f ? glm::vec3(4, 0, 0) : glm::vec3(0);
+    EXPECT_LT(glm::length(s.frame.center - scene.expected_on(centre)), 0.02f);
+  }
+  // A fresh solver with a third layer: the first two in the same places (the choice is a
+  // function of the document).
+  Scene other;
+  other.document.layers = {HighlightLayer{}, HighlightLayer{}, HighlightLayer{}};
+  const auto three = other.solver.solve(other.document, other.viewer);
+  EXPECT_EQ(three[0].maximum.face, solved[0].maximum.face);
+  EXPECT_EQ(three[1].maximum.face, solved[1].maximum.face);
+  EXPECT_TRUE(three[2].found);  // nothing free: it shares the broadest one
+  EXPECT_EQ(three[2].maximum.face, solved[0].maximum.face);
+
+  // The second layer anchored on the first layer's maximum: the anchored one chooses first and
+  // keeps it, the first layer takes the other sphere.
+  scene.document.layers[1].anchor = anchor_at(solved[0].maximum);
+  const auto anchored = scene.solver.solve(scene.document, scene.viewer);
+  EXPECT_EQ(anchored[1].maximum.face, solved[0].maximum.face);
+  EXPECT_EQ(anchored[0].maximum.face, solved[1].maximum.face);
+}
+
+// On the cow (a real model with many maxima), the default document's layers never put their
+// stars on one another, from several views.
+TEST(HighlightSolver, TwoLayersOnTheCowDoNotOverlap) {
+  const LoadedMesh cow = load_mesh(test::model_path("cgal/cow.off"));
+  const Surface surface(TriangleMesh(cow.mesh));
+  HighlightSolver solver(surface, surface.curvature(CurvatureOptions{}));
+  HighlightDocument document;
+  document.layers = {HighlightLayer{}, HighlightLayer{}};
+  for (const glm::vec3 view : {glm::vec3(0, 0, 1), glm::vec3(1, 1, 1), glm::vec3(-1, 0.5f, 0.3f)}) {
+    const auto& solved = solver.solve(document, Viewer::orthographic(glm::normalize(view)));
+    ASSERT_TRUE(solved[0].found && solved[1].found);
+    const ProjectorFrame& a = solved[0].frame;
+    const ProjectorFrame& b = solved[1].frame;
+    const glm::vec3 d = b.center - a.center;
+    const bool inside = std::abs(glm::dot(d, a.right)) <= 0.5f * a.size.x
+                        && std::abs(glm::dot(d, a.up)) <= 0.5f * a.size.y;
+    EXPECT_FALSE(inside) << "view " << view.x << "," << view.y << "," << view.z;
   }
 }
 

@@ -28,19 +28,39 @@ std::optional<glm::dvec3> HighlightSolver::position_of(const SurfacePoint& p) co
   return p0 + double(p.alpha) * (p1 - p0) + double(p.beta) * (p2 - p0);
 }
 
+namespace {
+
+// Whether a point lies in the footprint of a frame already given to another layer (within its
+// rectangle, in front of it).
+bool in_footprint(const ProjectorFrame& frame, const glm::dvec3& p) {
+  const glm::dvec3 d = p - glm::dvec3(frame.center);
+  return std::abs(glm::dot(d, glm::dvec3(frame.right))) <= 0.5 * double(frame.size.x)
+         && std::abs(glm::dot(d, glm::dvec3(frame.up))) <= 0.5 * double(frame.size.y)
+         && std::abs(glm::dot(d, glm::dvec3(frame.look))) <= double(frame.depth_range);
+}
+
+}  // namespace
+
 std::size_t HighlightSolver::choose(const std::vector<IntensityMaximum>& candidates,
                                     const std::vector<ProjectorFrame>& frames,
-                                    const std::optional<SurfacePoint>& anchor) const {
+                                    const std::optional<SurfacePoint>& anchor,
+                                    const std::vector<ProjectorFrame>& taken) const {
   const std::optional<glm::dvec3> anchored = anchor ? position_of(*anchor) : std::nullopt;
   const bool has_target = anchored.has_value();
   const glm::dvec3 target = anchored.value_or(glm::dvec3(0.0));
   // A strict order on the candidates, so that the choice never depends on their order: the
   // nearest to the anchor (or the broadest footprint), then the smaller residual, then the
   // lower face.
+  // Without an anchor, a maximum inside a footprint another layer already shows comes after
+  // every free one: two layers on one model show two highlights, not one star over another.
   auto key = [&](std::size_t k) {
+    const bool covered =
+        !has_target && std::any_of(taken.begin(), taken.end(), [&](const ProjectorFrame& f) {
+          return in_footprint(f, candidates[k].position);
+        });
     const double primary = has_target ? glm::length(candidates[k].position - target)
                                       : -double(std::min(frames[k].size.x, frames[k].size.y));
-    return std::tuple(primary, candidates[k].residual, candidates[k].face);
+    return std::tuple(covered, primary, candidates[k].residual, candidates[k].face);
   };
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
@@ -123,15 +143,20 @@ const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& 
         frames_[i].push_back(builder_.build(m, options));
   }
   if (!same_search || !same_anchors) {
-    // The chosen maxima; kept until the next search or anchor change.
+    // The chosen maxima; kept until the next search or anchor change. Anchored layers choose
+    // first (the artist placed them), then the others in document order, each avoiding the
+    // footprints already shown.
     solved_.assign(n, {});
-    for (std::size_t i = 0; i < n; ++i) {
-      if (maxima_[i].empty()) continue;
-      const std::size_t best = choose(maxima_[i], frames_[i], document.layers[i].anchor);
-      solved_[i].found = true;
-      solved_[i].maximum = maxima_[i][best];
-      solved_[i].automatic = frames_[i][best];
-    }
+    std::vector<ProjectorFrame> taken;
+    for (const bool anchored : {true, false})
+      for (std::size_t i = 0; i < n; ++i) {
+        if (maxima_[i].empty() || document.layers[i].anchor.has_value() != anchored) continue;
+        const std::size_t best = choose(maxima_[i], frames_[i], document.layers[i].anchor, taken);
+        solved_[i].found = true;
+        solved_[i].maximum = maxima_[i][best];
+        solved_[i].automatic = frames_[i][best];
+        taken.push_back(frames_[i][best]);  // automatic: offsets never change a choice
+      }
     anchors_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
       anchors_[i] = document.layers[i].anchor;

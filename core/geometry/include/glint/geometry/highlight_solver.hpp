@@ -1,7 +1,9 @@
 #pragma once
 // Where each highlight layer sits in the current frame: the maximal-intensity points inside the
 // layer's region, the one the layer follows (nearest its stored anchor; without one, the broadest
-// footprint; ties broken by residual, then face), its automatic projector frame, and the frame
+// footprint outside the automatic footprints of the layers chosen before it — anchored layers
+// first, then document order — so that two layers do not stack their stars on one maximum; ties
+// broken by residual, then face), its automatic projector frame, and the frame
 // with the artist's offsets applied. The choice is a function of the document, the light and the
 // viewer only: no state from earlier calls. The search runs again only when the light, the viewer
 // or the regions change: dragging a highlight changes offsets alone and costs no search.
@@ -47,7 +49,8 @@ class HighlightSolver {
   std::optional<glm::dvec3> position_of(const SurfacePoint& point) const;  // none: not on the mesh
   std::size_t choose(const std::vector<IntensityMaximum>& candidates,
                      const std::vector<ProjectorFrame>& frames,
-                     const std::optional<SurfacePoint>& anchor) const;
+                     const std::optional<SurfacePoint>& anchor,
+                     const std::vector<ProjectorFrame>& taken) const;
 
   const Surface& surface_;
   const CurvatureField& curvature_;
