@@ -7,6 +7,7 @@
 #include <malloc.h>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -95,6 +96,11 @@ struct ToonRenderer::State {
   vtkSmartPointer<vtkPolyData> polydata;
   vtkNew<vtkActor> lines_actor;
   vtkNew<vtkOpenGLPolyDataMapper> lines_mapper;
+  // Round dots of the line width at the lines' ends: GL wide lines are rectangles, and where two
+  // meet at an angle their outer corners leave a notch (a background speck at 4K).
+  vtkNew<vtkPolyData> joints;
+  vtkNew<vtkActor> joints_actor;
+  vtkNew<vtkOpenGLPolyDataMapper> joints_mapper;
   vtkNew<vtkPolyData> lines;
   vtkSmartPointer<vtkTexture> ramp_texture = make_texture(false);
   std::array<vtkSmartPointer<vtkTexture>, kMaxRenderLayers> layer_textures;
@@ -285,6 +291,7 @@ void ToonRenderer::State::upload_regions() {
 void ToonRenderer::State::update_silhouettes() {
   const bool visible = style.enabled && !mask && silhouettes;
   lines_actor->SetVisibility(visible);
+  joints_actor->SetVisibility(visible);
   if (!visible) return;
   vtkCamera* camera = renderer->GetActiveCamera();
   // Keyed on the viewer, not the camera's modification time: zooming, the clipping planes
@@ -306,6 +313,23 @@ void ToonRenderer::State::update_silhouettes() {
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, connectivity);
   lines->SetLines(cells);
+  std::vector<Index> ends;
+  ends.reserve(2 * edges.size());
+  for (const glm::uvec2& e : edges)
+    ends.insert(ends.end(), {e.x, e.y});
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  vtkNew<vtkIdTypeArray> point_offsets, point_ids;
+  point_offsets->SetNumberOfValues(vtkIdType(ends.size() + 1));
+  point_ids->SetNumberOfValues(vtkIdType(ends.size()));
+  for (std::size_t k = 0; k < ends.size(); ++k) {
+    point_offsets->SetValue(vtkIdType(k), vtkIdType(k));
+    point_ids->SetValue(vtkIdType(k), vtkIdType(ends[k]));
+  }
+  point_offsets->SetValue(vtkIdType(ends.size()), vtkIdType(ends.size()));
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(point_offsets, point_ids);
+  joints->SetVerts(verts);
   silhouette_count = edges.size();
 }
 
@@ -416,9 +440,17 @@ ToonRenderer::ToonRenderer() : state_(std::make_unique<State>()) {
   s.lines_mapper->SetInputData(s.lines);
   s.lines_actor->GetProperty()->LightingOff();
   s.lines_actor->SetVisibility(false);
+  s.joints_actor->SetMapper(s.joints_mapper);
+  s.joints_mapper->ScalarVisibilityOff();
+  s.joints_mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+  s.joints_mapper->SetInputData(s.joints);
+  s.joints_actor->GetProperty()->LightingOff();
+  s.joints_actor->GetProperty()->RenderPointsAsSpheresOn();
+  s.joints_actor->SetVisibility(false);
   s.renderer->SetBackgroundAlpha(1.0);
   s.renderer->AddActor(s.surface_actor);
   s.renderer->AddActor(s.lines_actor);
+  s.renderer->AddActor(s.joints_actor);
   s.surface_actor->SetVisibility(false);
   set_ramp(builtin_ramp("two-band"));
   set_silhouettes(s.style);
@@ -452,6 +484,7 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.polydata = detail::make_polydata(surface.mesh(), surface.vertex_normals(), s.origin);
   s.surface_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
   s.lines_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
+  s.joints_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
   const double size = glm::length(glm::dvec3(box.max) - glm::dvec3(box.min));
   s.directions =
       smooth_directions(surface.topology(), weighted_principal_directions(curvature, size),
@@ -465,6 +498,8 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   // The previous mesh's edges index into points that are gone: no lines until the next frame
   // extracts this mesh's (VTK's bounds of the lines would read and write past the new points).
   s.lines->SetLines(vtkNew<vtkCellArray>());
+  s.joints->SetPoints(s.polydata->GetPoints());
+  s.joints->SetVerts(vtkNew<vtkCellArray>());
   s.silhouette_count = 0;
   SilhouetteOptions options;
   options.border_edges = s.style.border_edges;
@@ -534,6 +569,8 @@ void ToonRenderer::set_silhouettes(const SilhouetteStyle& style) {
   s.style = style;
   s.lines_actor->GetProperty()->SetColor(style.color.x, style.color.y, style.color.z);
   s.lines_actor->GetProperty()->SetLineWidth(style.width);
+  s.joints_actor->GetProperty()->SetColor(style.color.x, style.color.y, style.color.z);
+  s.joints_actor->GetProperty()->SetPointSize(style.width);
 
   if (topology_changed && s.surface) {
     SilhouetteOptions options;
