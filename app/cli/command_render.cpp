@@ -198,16 +198,18 @@ int run_render(const Tokens& tokens, std::ostream& out) {
   // The most prominent highlights get the layers: the broadest footprints first (a round
   // highlight on a head or a belly rather than a sliver along an arm), skipping maxima that fall
   // inside a footprint already chosen (one ridge often yields several).
-  std::vector<ProjectorFrame> frames;
-  for (const IntensityMaximum& m : maxima)
-    frames.push_back(projectors.build(m, view.projector));
-  std::stable_sort(frames.begin(), frames.end(),
-                   [](const ProjectorFrame& a, const ProjectorFrame& b) {
-                     return std::min(a.size.x, a.size.y) > std::min(b.size.x, b.size.y);
-                   });
+  // Ranked by the estimated footprint (cheap); frames are built for the ones taken only.
+  std::vector<std::pair<float, std::size_t>> ranked;
+  for (std::size_t k = 0; k < maxima.size(); ++k) {
+    const glm::vec2 size = projectors.estimated_size(maxima[k], view.projector);
+    ranked.emplace_back(std::min(size.x, size.y), k);
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<RenderLayer> projective;
-  for (const ProjectorFrame& frame : frames) {
+  for (const auto& [estimate, k] : ranked) {
     if (projective.size() == std::size_t(kMaxRenderLayers)) break;
+    const ProjectorFrame frame = projectors.build(maxima[k], view.projector);
     const bool overlaps =
         std::any_of(projective.begin(), projective.end(), [&](const RenderLayer& l) {
           return glm::length(l.projector.center - frame.center)

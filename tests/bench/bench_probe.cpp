@@ -36,8 +36,11 @@ Illumination frame_illumination(std::int64_t frame, bool perspective, const Fram
           Viewer::perspective(f.centre + glm::vec3(0.3f, 0.2f, 2.f) * f.size)};
 }
 
+// 0: the bear; 1: the bunny subdivided to 1.2M triangles (smooth); 2: the same with scanner
+// noise (a raw scan: normals that turn from face to face, see bench_models.hpp).
 const TriangleMesh& mesh_for(std::int64_t which) {
-  return which == 0 ? real_model("cgal/bear.off") : million_triangle_mesh();
+  if (which == 0) return real_model("cgal/bear.off");
+  return which == 1 ? million_triangle_mesh() : million_triangle_raw_scan();
 }
 
 void probe(benchmark::State& state, bool cull, bool perspective) {
@@ -119,11 +122,11 @@ void BM_ProbePerFaceTests(benchmark::State& state) {
   state.counters["faces"] = double(m.face_count());
 }
 
-BENCHMARK(BM_ProbeCulled)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ProbeBruteForce)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ProbePerFaceTests)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ProbeCulledPerspective)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ProbeBruteForcePerspective)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ProbeCulled)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ProbeBruteForce)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ProbePerFaceTests)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ProbeCulledPerspective)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ProbeBruteForcePerspective)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace glint::bench

@@ -5,7 +5,9 @@
 // back the same way.
 // Needs an X display (xvfb-run -a).
 
+#include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include <QApplication>
 #include <QMouseEvent>
@@ -13,6 +15,7 @@
 #include <QWindow>
 #include <benchmark/benchmark.h>
 #include <vtkActor.h>
+#include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
@@ -23,6 +26,7 @@
 #include "glint/render/camera_setup.hpp"
 #include "glint/render/offscreen_window.hpp"
 
+#include "bench_models.hpp"
 #include "bench_vtk.hpp"
 #include "document/mesh_loader.hpp"
 #include "document/studio_document.hpp"
@@ -32,6 +36,11 @@ namespace glint::bench {
 namespace {
 
 constexpr int kWidth = 1280, kHeight = 720;
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
 
 std::filesystem::path demo_model() {
   return std::filesystem::path(GLINT_MODELS_DIR) / "cgal/bear.off";
@@ -53,14 +62,22 @@ void send(QWidget& w, QEvent::Type type, QPointF p, Qt::MouseButtons buttons) {
   QApplication::sendEvent(&w, &e);
 }
 
+// Argument 0: the demo bear (27.6k triangles); 1: a raw scan of 1.2M triangles (bench_models).
+std::filesystem::path model_for(int which) {
+  return which == 0 ? demo_model() : std::filesystem::path(million_triangle_raw_scan_file());
+}
+
 struct StudioScene {
   ui::StudioDocument document;
   ui::BrushSettings brush;
   std::unique_ptr<ui::StudioViewport> viewport;
+  double open_ms = 0, first_frame_ms = 0;
 
-  StudioScene() {
-    auto model =
-        open_model(demo_model(), std::filesystem::temp_directory_path() / "bench.glint.json", {});
+  explicit StudioScene(int which = 0) {
+    const std::filesystem::path file = model_for(which);
+    const auto start = std::chrono::steady_clock::now();
+    auto model = open_model(file, std::filesystem::temp_directory_path() / "bench.glint.json", {});
+    open_ms = ms_since(start);
     HighlightDocument d;
     HighlightLayer layer;
     d.layers.push_back(layer);
@@ -73,12 +90,13 @@ struct StudioScene {
     wait_until_exposed(*viewport);
     viewport->standard_view(StandardView::Front);
     render_and_read(*viewport);
+    first_frame_ms = ms_since(start);
     QApplication::processEvents();
   }
 };
 
 void BM_StudioDragFrame(benchmark::State& state) {
-  StudioScene scene;
+  StudioScene scene(int(state.range(0)));
   ui::StudioViewport& v = *scene.viewport;
   const auto& gizmo = v.projector_gizmo();
   if (!gizmo) {
@@ -102,9 +120,38 @@ void BM_StudioDragFrame(benchmark::State& state) {
 
 // The same frame without the drag: what the edit itself costs is the difference.
 void BM_StudioStillFrame(benchmark::State& state) {
-  StudioScene scene;
+  StudioScene scene(int(state.range(0)));
   for (auto _ : state)
     render_and_read(*scene.viewport);
+  state.counters["open_ms"] = scene.open_ms;
+  state.counters["first_frame_ms"] = scene.first_frame_ms;
+}
+
+// An orbit step: the camera turns 2° about the focal point, as a left drag does (new
+// silhouettes, a new search for the new viewer).
+void BM_StudioOrbitFrame(benchmark::State& state) {
+  StudioScene scene(int(state.range(0)));
+  ui::StudioViewport& v = *scene.viewport;
+  int step = 0;
+  for (auto _ : state) {
+    v.scene().renderer().camera()->Azimuth((step++ / 10) % 2 ? -2.0 : 2.0);
+    render_and_read(v);
+  }
+}
+
+// A light drag step: the light turns 1° a frame, one merged edit (a new search).
+void BM_StudioLightFrame(benchmark::State& state) {
+  StudioScene scene(int(state.range(0)));
+  ui::StudioViewport& v = *scene.viewport;
+  scene.document.begin_interaction();
+  int step = 0;
+  for (auto _ : state) {
+    const double a = 0.3 * std::sin(double(step++) * std::numbers::pi / 90.0);
+    const glm::vec3 l = glm::normalize(glm::vec3(0.4f + float(a), 0.6f, 1.f));
+    scene.document.edit("Move Light", [&](HighlightDocument& d) { d.light.vector = l; });
+    render_and_read(v);
+  }
+  scene.document.end_interaction();
 }
 
 // The demo mesh in VTK's default pipeline (Phong, one headlight), framed from the front.
@@ -122,7 +169,7 @@ vtkSmartPointer<vtkRenderer> stock_renderer(StudioScene& scene) {
 
 // The same mesh drawn by VTK's default Phong pipeline in the same Qt bridge and at the same size.
 void BM_StockVtkInViewport(benchmark::State& state) {
-  StudioScene scene;  // for the mesh
+  StudioScene scene(int(state.range(0)));  // for the mesh
   ui::VtkViewport viewport;
   viewport.render_window()->AddRenderer(stock_renderer(scene));
   viewport.resize(kWidth, kHeight);
@@ -135,7 +182,7 @@ void BM_StockVtkInViewport(benchmark::State& state) {
 
 // VTK alone: an X render window, no Qt.
 void BM_StockVtkWindow(benchmark::State& state) {
-  StudioScene scene;
+  StudioScene scene(int(state.range(0)));
   OffscreenWindow window(kWidth, kHeight, "bench_studio");
   window.add_renderer(stock_renderer(scene));
   window.render();
@@ -143,10 +190,12 @@ void BM_StockVtkWindow(benchmark::State& state) {
     benchmark::DoNotOptimize(window.render());
 }
 
-BENCHMARK(BM_StudioDragFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_StudioStillFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_StockVtkInViewport)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_StockVtkWindow)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StudioDragFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StudioStillFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StudioOrbitFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StudioLightFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StockVtkInViewport)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StockVtkWindow)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace glint::bench

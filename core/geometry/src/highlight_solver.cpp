@@ -42,7 +42,7 @@ bool in_footprint(const ProjectorFrame& frame, const glm::dvec3& p) {
 }  // namespace
 
 std::size_t HighlightSolver::choose(const std::vector<IntensityMaximum>& candidates,
-                                    const std::vector<ProjectorFrame>& frames,
+                                    const std::vector<glm::vec2>& sizes,
                                     const std::optional<SurfacePoint>& anchor,
                                     const std::vector<ProjectorFrame>& taken) const {
   const std::optional<glm::dvec3> anchored = anchor ? position_of(*anchor) : std::nullopt;
@@ -59,7 +59,7 @@ std::size_t HighlightSolver::choose(const std::vector<IntensityMaximum>& candida
           return in_footprint(f, candidates[k].position);
         });
     const double primary = has_target ? glm::length(candidates[k].position - target)
-                                      : -double(std::min(frames[k].size.x, frames[k].size.y));
+                                      : -double(std::min(sizes[k].x, sizes[k].y));
     return std::tuple(covered, primary, candidates[k].residual, candidates[k].face);
   };
   std::size_t best = 0;
@@ -134,13 +134,18 @@ const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& 
     searched_methods_ = methods;
     searched_sigma_ = document.sigma;
     searched_radius_ = radius;
+    // Every candidate's footprint size, estimated; the frame itself is built for the chosen
+    // ones only (it evaluates the curvature in a ball: thousands of maxima on a raw scan).
+    sizes_.assign(n, {});
     frames_.assign(n, {});
-    ProjectorOptions options;
-    options.sigma = document.sigma;
-    options.radius = radius;
-    for (std::size_t i = 0; i < n; ++i)
+    projector_options_ = {};
+    projector_options_.sigma = document.sigma;
+    projector_options_.radius = radius;
+    for (std::size_t i = 0; i < n; ++i) {
       for (const IntensityMaximum& m : maxima_[i])
-        frames_[i].push_back(builder_.build(m, options));
+        sizes_[i].push_back(builder_.estimated_size(m, projector_options_));
+      frames_[i].resize(maxima_[i].size());
+    }
   }
   if (!same_search || !same_anchors) {
     // The chosen maxima; kept until the next search or anchor change. Anchored layers choose
@@ -151,11 +156,13 @@ const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& 
     for (const bool anchored : {true, false})
       for (std::size_t i = 0; i < n; ++i) {
         if (maxima_[i].empty() || document.layers[i].anchor.has_value() != anchored) continue;
-        const std::size_t best = choose(maxima_[i], frames_[i], document.layers[i].anchor, taken);
+        const std::size_t best = choose(maxima_[i], sizes_[i], document.layers[i].anchor, taken);
+        std::optional<ProjectorFrame>& frame = frames_[i][best];
+        if (!frame) frame = builder_.build(maxima_[i][best], projector_options_);
         solved_[i].found = true;
         solved_[i].maximum = maxima_[i][best];
-        solved_[i].automatic = frames_[i][best];
-        taken.push_back(frames_[i][best]);  // automatic: offsets never change a choice
+        solved_[i].automatic = *frame;
+        taken.push_back(*frame);  // automatic: offsets never change a choice
       }
     anchors_.resize(n);
     for (std::size_t i = 0; i < n; ++i)

@@ -54,6 +54,15 @@ ProjectorFrame ProjectorBuilder::build(const IntensityMaximum& maximum,
   return frame;
 }
 
+glm::vec2 ProjectorBuilder::estimated_size(const IntensityMaximum& maximum,
+                                           const ProjectorOptions& options) const {
+  const PrincipalCurvature pc =
+      principal_curvature_at(curvature_, surface_.mesh(), surface_.vertex_normals(), maximum.face,
+                             maximum.alpha, maximum.beta);
+  const double cap = options.radius > 0 ? options.radius : curvature_.radius;
+  return {axis_size(pc.kmin, cap, options.sigma), axis_size(pc.kmax, cap, options.sigma)};
+}
+
 ProjectorFrame make_projector(const IntensityMaximum& maximum, const CurvatureField& curvature,
                               const Surface& surface, const ProjectorOptions& options) {
   return ProjectorBuilder(surface, curvature).build(maximum, options);

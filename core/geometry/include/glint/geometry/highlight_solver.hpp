@@ -1,7 +1,8 @@
 #pragma once
 // Where each highlight layer sits in the current frame: the maximal-intensity points inside the
 // layer's region, the one the layer follows (nearest its stored anchor; without one, the broadest
-// footprint outside the automatic footprints of the layers chosen before it — anchored layers
+// footprint — estimated from the per-vertex curvature, ProjectorBuilder::estimated_size() —
+// outside the automatic footprints of the layers chosen before it — anchored layers
 // first, then document order — so that two layers do not stack their stars on one maximum; ties
 // broken by residual, then face), its automatic projector frame, and the frame
 // with the artist's offsets applied. The choice is a function of the document, the light and the
@@ -48,8 +49,7 @@ class HighlightSolver {
   const Array<std::uint8_t>* mask_for(std::size_t layer, const LayerRegion& region);
   std::optional<glm::dvec3> position_of(const SurfacePoint& point) const;  // none: not on the mesh
   std::size_t choose(const std::vector<IntensityMaximum>& candidates,
-                     const std::vector<ProjectorFrame>& frames,
-                     const std::optional<SurfacePoint>& anchor,
+                     const std::vector<glm::vec2>& sizes, const std::optional<SurfacePoint>& anchor,
                      const std::vector<ProjectorFrame>& taken) const;
 
   const Surface& surface_;
@@ -67,7 +67,9 @@ class HighlightSolver {
   std::vector<HighlightMethod> searched_methods_;
   double searched_sigma_ = 0, searched_radius_ = 0;
   std::vector<std::vector<IntensityMaximum>> maxima_;  // per layer, from the last search
-  std::vector<std::vector<ProjectorFrame>> frames_;    // their automatic frames
+  std::vector<std::vector<glm::vec2>> sizes_;          // their footprints, estimated
+  std::vector<std::vector<std::optional<ProjectorFrame>>> frames_;  // built when chosen
+  ProjectorOptions projector_options_;
   SolveStats stats_;
 };
 

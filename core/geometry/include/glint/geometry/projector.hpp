@@ -45,6 +45,10 @@ class ProjectorBuilder {
  public:
   ProjectorBuilder(const Surface& surface, const CurvatureField& curvature);
   ProjectorFrame build(const IntensityMaximum& maximum, const ProjectorOptions& options = {});
+  // The footprint's size from the per-vertex curvature field interpolated at the maximum, capped
+  // as build() caps it: a cheap stand-in for ranking many maxima (a raw scan has thousands),
+  // where build() evaluates the tensor in a ball for each.
+  glm::vec2 estimated_size(const IntensityMaximum& maximum, const ProjectorOptions& options) const;
 
  private:
   const Surface& surface_;
