@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -65,21 +66,36 @@ TEST(ProjectedHighlight, LandsOnTheMaximalIntensityPoint) {
   }
 }
 
+// A unit sphere seen along z under a directional light, and its one intensity maximum.
+struct LitSphere {
+  Surface surface{make_icosphere(5, 1.0)};
+  const CurvatureField& curvature = surface.curvature({});
+  RenderedScene r{surface, curvature, kSize, kSize, CameraSetup::orthographic({0, 0, 1})};
+  Illumination illumination;
+  std::vector<IntensityMaximum> maxima;
+
+  explicit LitSphere(const glm::vec3& towards_light)
+      : illumination{Light::directional(towards_light), r.scene.viewer()} {
+    r.scene.set_light(illumination.light);
+    MaximaFinder finder;
+    maxima = finder.find(surface, illumination);
+  }
+  ProjectorFrame projector(const ProjectorOptions& options) const {
+    return make_projector(maxima.at(0), curvature, surface, options);
+  }
+};
+
 // An opaque texture (a painted highlight filled to its edges) covers exactly the projector's
 // footprint: outside [0,1]² the sampler answers with a transparent border, never the edge texels.
 TEST(ProjectedHighlight, OpaqueTextureCoversOnlyItsFootprint) {
-  const Surface s(make_icosphere(5, 1.0));
-  const CurvatureField& c = s.curvature({});
-  RenderedScene r(s, c, kSize, kSize, CameraSetup::orthographic({0, 0, 1}));
-  const Illumination il{Light::directional({0.3f, 0.4f, 1.f}), r.scene.viewer()};
-  r.scene.set_light(il.light);
-  MaximaFinder finder;
-  const auto& maxima = finder.find(s, il);
-  ASSERT_EQ(maxima.size(), 1u);
+  LitSphere sphere({0.3f, 0.4f, 1.f});
+  ASSERT_EQ(sphere.maxima.size(), 1u);
+  const Surface& s = sphere.surface;
+  RenderedScene& r = sphere.r;
   ProjectorOptions options;
   options.radius = 0.15;
   RenderLayer layer;
-  layer.projector = make_projector(maxima[0], c, s, options);
+  layer.projector = sphere.projector(options);
   const Image opaque = make_image(64, 64, 255, 255, 255, 255);
   layer.texture = &opaque;
   r.scene.set_layers({&layer, 1});
@@ -111,24 +127,20 @@ TEST(ProjectedHighlight, OpaqueTextureCoversOnlyItsFootprint) {
 // (N·L = shadow_band_end()), as the ramp's own band edge is: with light from the side, a large
 // opaque projector on a sphere reaches far across it, and nothing of it may show in the shadow.
 TEST(ProjectedHighlight, StopsWhereTheShadowBandBegins) {
-  const Surface s(make_icosphere(5, 1.0));
-  const CurvatureField& c = s.curvature({});
-  RenderedScene r(s, c, kSize, kSize, CameraSetup::orthographic({0, 0, 1}));
   const glm::vec3 towards_light = glm::normalize(glm::vec3(1.f, 0.f, 0.1f));
-  const Illumination il{Light::directional(towards_light), r.scene.viewer()};
-  r.scene.set_light(il.light);
+  LitSphere sphere(towards_light);
+  ASSERT_EQ(sphere.maxima.size(), 1u);
+  const Surface& s = sphere.surface;
+  RenderedScene& r = sphere.r;
   const ToonRamp ramp = builtin_ramp("two-band");
   r.scene.set_ramp(ramp);
   const float band_end = shadow_band_end(ramp);
   ASSERT_GT(band_end, 0.1f);
-  MaximaFinder finder;
-  const auto& maxima = finder.find(s, il);
-  ASSERT_EQ(maxima.size(), 1u);
   ProjectorOptions options;
   options.sigma = 0.6;   // a wide footprint (its edge where N·N_max = 0.6, 53° out) ...
   options.radius = 0.8;  // ... that reaches from N = H (47° from the light) past the band edge
   RenderLayer layer;
-  layer.projector = make_projector(maxima[0], c, s, options);
+  layer.projector = sphere.projector(options);
   const Image opaque = make_image(64, 64, 255, 255, 255, 255);
   layer.texture = &opaque;
   r.scene.set_layers({&layer, 1});
@@ -168,17 +180,12 @@ TEST(ProjectedHighlight, StopsWhereTheShadowBandBegins) {
 // automatic footprint is square, so an opaque 2:1 texture covers a 2:1 patch and a 1:2 one a
 // 1:2 patch, both as wide (or tall) as the square one.
 TEST(ProjectedHighlight, KeepsTheTexturesAspect) {
-  const Surface s(make_icosphere(5, 1.0));
-  const CurvatureField& c = s.curvature({});
-  RenderedScene r(s, c, kSize, kSize, CameraSetup::orthographic({0, 0, 1}));
-  const Illumination il{Light::directional({0.f, 0.f, 1.f}), r.scene.viewer()};
-  r.scene.set_light(il.light);
-  MaximaFinder finder;
-  const auto& maxima = finder.find(s, il);
-  ASSERT_EQ(maxima.size(), 1u);
+  LitSphere sphere({0.f, 0.f, 1.f});
+  ASSERT_EQ(sphere.maxima.size(), 1u);
+  RenderedScene& r = sphere.r;
   ProjectorOptions options;
   options.radius = 0.5;  // s = (2/κ)√(1 − σ²) ≈ 0.87: about 60 pixels
-  ProjectorFrame automatic = make_projector(maxima[0], c, s, options);
+  ProjectorFrame automatic = sphere.projector(options);
   ASSERT_NEAR(automatic.size.x, automatic.size.y, 0.02 * automatic.size.x);
   // e_min is any tangent direction on a sphere: turn the frame to the screen's axes to read
   // its sides off the image.
@@ -214,18 +221,13 @@ TEST(ProjectedHighlight, KeepsTheTexturesAspect) {
 // A texture larger than the renderer draws (kMaxDisplayTextureSide) is drawn from its reduced
 // copy: a 4096² disc covers the pixels the same disc at 1024² covers.
 TEST(ProjectedHighlight, ALargeTextureDrawsLikeASmallOne) {
-  const Surface s(make_icosphere(5, 1.0));
-  const CurvatureField& c = s.curvature({});
-  RenderedScene r(s, c, kSize, kSize, CameraSetup::orthographic({0, 0, 1}));
-  const Illumination il{Light::directional({0.2f, 0.1f, 1.f}), r.scene.viewer()};
-  r.scene.set_light(il.light);
-  MaximaFinder finder;
-  const auto& maxima = finder.find(s, il);
-  ASSERT_EQ(maxima.size(), 1u);
+  LitSphere sphere({0.2f, 0.1f, 1.f});
+  ASSERT_EQ(sphere.maxima.size(), 1u);
+  RenderedScene& r = sphere.r;
   ProjectorOptions options;
   options.radius = 0.4;
   RenderLayer layer;
-  layer.projector = make_projector(maxima[0], c, s, options);
+  layer.projector = sphere.projector(options);
   auto draw = [&](const Image& texture) {
     layer.texture = &texture;
     r.scene.set_layers({&layer, 1});
