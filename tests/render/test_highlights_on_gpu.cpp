@@ -28,6 +28,22 @@ namespace {
 
 constexpr int kSize = 256;
 
+// The position and the (unit) interpolated normal at barycentrics b of face f, as the
+// rasterizer interpolates them.
+struct SurfaceSample {
+  glm::vec3 position, normal;
+};
+SurfaceSample sample_at(const Surface& s, Index f, const glm::dvec3& b) {
+  const TriangleMesh& m = s.mesh();
+  const glm::uvec3 t = m.triangles[f];
+  glm::vec3 p(0.f), n(0.f);
+  for (int k = 0; k < 3; ++k) {
+    p += float(b[k]) * m.positions[t[k]];
+    n += float(b[k]) * s.vertex_normals()[t[k]];
+  }
+  return {p, glm::normalize(n)};
+}
+
 TEST(ProjectedHighlight, LandsOnTheMaximalIntensityPoint) {
   const Surface s(make_icosphere(5, 1.0));
   const CurvatureField& c = s.curvature({});
@@ -102,13 +118,8 @@ TEST(ProjectedHighlight, OpaqueTextureCoversOnlyItsFootprint) {
   const Image gpu = r.render_mask();
   const TriangleMesh& m = s.mesh();
   const Image cpu = rasterize_mask(m, r.raster(), [&](Index f, const glm::dvec3& b) {
-    const glm::uvec3 t = m.triangles[f];
-    glm::vec3 p(0.f), n(0.f);
-    for (int k = 0; k < 3; ++k) {
-      p += float(b[k]) * m.positions[t[k]];
-      n += float(b[k]) * s.vertex_normals()[t[k]];
-    }
-    return projector_covers(layer.projector, p, n);
+    const SurfaceSample at = sample_at(s, f, b);
+    return projector_covers(layer.projector, at.position, at.normal);
   });
   std::size_t lit = 0, lit_gpu = 0;
   for (int y = 0; y < kSize; ++y)
@@ -150,14 +161,9 @@ TEST(ProjectedHighlight, StopsWhereTheShadowBandBegins) {
   // is more than a pixel at this size), and where it lies in the lit band.
   auto footprint_where = [&](auto condition) {
     return rasterize_mask(m, r.raster(), [&](Index f, const glm::dvec3& b) {
-      const glm::uvec3 t = m.triangles[f];
-      glm::vec3 p(0.f), n(0.f);
-      for (int k = 0; k < 3; ++k) {
-        p += float(b[k]) * m.positions[t[k]];
-        n += float(b[k]) * s.vertex_normals()[t[k]];
-      }
-      n = glm::normalize(n);
-      return projector_covers(layer.projector, p, n) && condition(glm::dot(n, towards_light));
+      const SurfaceSample at = sample_at(s, f, b);
+      return projector_covers(layer.projector, at.position, at.normal)
+             && condition(glm::dot(at.normal, towards_light));
     });
   };
   const Image shadowed = footprint_where([&](float nl) { return nl < band_end - 0.03f; });
@@ -405,14 +411,8 @@ TEST(HalfwayVectorLayer, LightsOnlyItsRegion) {
   };
   auto reference = [&](bool with_region) {
     return rasterize_mask(m, r.raster(), [&](Index f, const glm::dvec3& b) {
-      const glm::uvec3 t = m.triangles[f];
-      glm::vec3 p(0.f), n(0.f);
-      for (int k = 0; k < 3; ++k) {
-        p += float(b[k]) * m.positions[t[k]];
-        n += float(b[k]) * s.vertex_normals()[t[k]];
-      }
-      n = glm::normalize(n);
-      const bool lit = glm::dot(n, halfway_vector(il, p)) > layer.threshold;
+      const SurfaceSample at = sample_at(s, f, b);
+      const bool lit = glm::dot(at.normal, halfway_vector(il, at.position)) > layer.threshold;
       return lit && (!with_region || in_left(f));
     });
   };
