@@ -101,6 +101,9 @@ struct ToonRenderer::State {
   vtkNew<vtkPolyData> joints;
   vtkNew<vtkActor> joints_actor;
   vtkNew<vtkOpenGLPolyDataMapper> joints_mapper;
+  std::vector<std::uint32_t> joint_stamps;  // per vertex: the extraction that last listed it
+  std::uint32_t joint_stamp = 0;
+  std::vector<Index> joint_ends;  // reused between extractions
   vtkNew<vtkPolyData> lines;
   vtkSmartPointer<vtkTexture> ramp_texture = make_texture(false);
   std::array<vtkSmartPointer<vtkTexture>, kMaxRenderLayers> layer_textures;
@@ -251,16 +254,21 @@ void ToonRenderer::State::upload_layer_textures() {
 constexpr int kRegionTextureWidth = 4096;
 
 void ToonRenderer::State::upload_regions() {
-  std::array<LayerRegion, kMaxRenderLayers> wanted{};
-  bool any = false;
+  // Called every frame (set_layers): compared in place, copied only when something changed.
+  static const LayerRegion whole;
+  std::array<const LayerRegion*, kMaxRenderLayers> wanted;
+  wanted.fill(&whole);
+  bool any = false, same = regions_uploaded;
   for (std::size_t i = 0; i < layers.size() && i < wanted.size(); ++i)
     if (layers[i].method == HighlightMethod::HalfwayVector && layers[i].region
         && layers[i].region->kind != LayerRegion::Kind::Whole) {
-      wanted[i] = *layers[i].region;
+      wanted[i] = layers[i].region;
       any = true;
     }
+  for (std::size_t i = 0; i < wanted.size() && same; ++i)
+    same = *wanted[i] == uploaded_regions[i];
   any_region = any;
-  if (regions_uploaded && wanted == uploaded_regions) return;
+  if (same) return;
   const std::size_t nf = surface ? surface->mesh().face_count() : 0;
   const int width = int(std::clamp<std::size_t>(nf, 1, kRegionTextureWidth));
   const int height = int(std::max<std::size_t>(1, (nf + width - 1) / std::size_t(width)));
@@ -270,7 +278,7 @@ void ToonRenderer::State::upload_regions() {
   auto* texels = static_cast<unsigned char*>(data->GetScalarPointer());
   std::memset(texels, 255, std::size_t(width) * std::size_t(height) * 4);
   for (std::size_t k = 0; k < wanted.size() && surface; ++k) {
-    const LayerRegion& region = wanted[k];
+    const LayerRegion& region = *wanted[k];
     if (region.kind == LayerRegion::Kind::Whole) continue;
     for (std::size_t f = 0; f < nf; ++f)
       texels[f * 4 + k] = 0;
@@ -284,7 +292,8 @@ void ToonRenderer::State::upload_regions() {
     }
   }
   region_texture->SetInputData(data);
-  uploaded_regions = wanted;
+  for (std::size_t k = 0; k < wanted.size(); ++k)
+    uploaded_regions[k] = *wanted[k];
   regions_uploaded = true;
 }
 
@@ -313,12 +322,16 @@ void ToonRenderer::State::update_silhouettes() {
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, connectivity);
   lines->SetLines(cells);
-  std::vector<Index> ends;
-  ends.reserve(2 * edges.size());
+  // Each line end once: a vertex is stamped with this extraction's number when first seen.
+  ++joint_stamp;
+  joint_ends.clear();
   for (const glm::uvec2& e : edges)
-    ends.insert(ends.end(), {e.x, e.y});
-  std::sort(ends.begin(), ends.end());
-  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    for (const Index v : {e.x, e.y})
+      if (joint_stamps[v] != joint_stamp) {
+        joint_stamps[v] = joint_stamp;
+        joint_ends.push_back(v);
+      }
+  const std::vector<Index>& ends = joint_ends;
   vtkNew<vtkIdTypeArray> point_offsets, point_ids;
   point_offsets->SetNumberOfValues(vtkIdType(ends.size() + 1));
   point_ids->SetNumberOfValues(vtkIdType(ends.size()));
@@ -500,6 +513,8 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.lines->SetLines(vtkNew<vtkCellArray>());
   s.joints->SetPoints(s.polydata->GetPoints());
   s.joints->SetVerts(vtkNew<vtkCellArray>());
+  s.joint_stamps.assign(surface.mesh().vertex_count(), 0);
+  s.joint_stamp = 0;
   s.silhouette_count = 0;
   SilhouetteOptions options;
   options.border_edges = s.style.border_edges;
