@@ -48,11 +48,10 @@ std::size_t HighlightSolver::choose(const std::vector<IntensityMaximum>& candida
   const std::optional<glm::dvec3> anchored = anchor ? position_of(*anchor) : std::nullopt;
   const bool has_target = anchored.has_value();
   const glm::dvec3 target = anchored.value_or(glm::dvec3(0.0));
-  // A strict order on the candidates, so that the choice never depends on their order: the
-  // nearest to the anchor (or the broadest footprint), then the smaller residual, then the
-  // lower face.
-  // Without an anchor, a maximum inside a footprint another layer already shows comes after
-  // every free one: two layers on one model show two highlights, not one star over another.
+  // A strict order on the candidates, so that the choice never depends on their order: without
+  // an anchor, maxima inside a footprint another layer already shows after every free one (two
+  // layers on one model show two highlights, not one star over another); then the nearest to
+  // the anchor (or the broadest footprint), the smaller residual, the lower face.
   auto key = [&](std::size_t k) {
     const bool covered =
         !has_target && std::any_of(taken.begin(), taken.end(), [&](const ProjectorFrame& f) {
