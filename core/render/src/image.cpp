@@ -159,7 +159,7 @@ Image reduced_copy(const Image& image, int max_side) {
         }
       std::uint8_t* q = out.pixel(x, y);
       for (int c = 0; c < 3; ++c)
-        q[c] = alpha ? std::uint8_t((rgb[c] + alpha / 2) / alpha) : 0;
+        q[c] = alpha ? std::uint8_t((rgb[c] + alpha / 2) / alpha) : std::uint8_t(0);
       q[3] = std::uint8_t((alpha + count / 2) / count);
     }
   return out;
