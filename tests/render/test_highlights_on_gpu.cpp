@@ -99,6 +99,14 @@ struct LitSphere {
   ProjectorFrame projector(const ProjectorOptions& options) const {
     return make_projector(maxima.at(0), curvature, surface, options);
   }
+  // The coverage mask of one layer with a fully opaque texture at the maximum's projector.
+  Image opaque_mask(const ProjectorOptions& options, RenderLayer& layer) {
+    static const Image opaque = make_image(64, 64, 255, 255, 255, 255);
+    layer.projector = projector(options);
+    layer.texture = &opaque;
+    r.scene.set_layers({&layer, 1});
+    return r.render_mask();
+  }
 };
 
 // An opaque texture (a painted highlight filled to its edges) covers exactly the projector's
@@ -111,11 +119,7 @@ TEST(ProjectedHighlight, OpaqueTextureCoversOnlyItsFootprint) {
   ProjectorOptions options;
   options.radius = 0.15;
   RenderLayer layer;
-  layer.projector = sphere.projector(options);
-  const Image opaque = make_image(64, 64, 255, 255, 255, 255);
-  layer.texture = &opaque;
-  r.scene.set_layers({&layer, 1});
-  const Image gpu = r.render_mask();
+  const Image gpu = sphere.opaque_mask(options, layer);
   const TriangleMesh& m = s.mesh();
   const Image cpu = rasterize_mask(m, r.raster(), [&](Index f, const glm::dvec3& b) {
     const SurfaceSample at = sample_at(s, f, b);
@@ -151,11 +155,7 @@ TEST(ProjectedHighlight, StopsWhereTheShadowBandBegins) {
   options.sigma = 0.6;   // a wide footprint (its edge where N·N_max = 0.6, 53° out) ...
   options.radius = 0.8;  // ... that reaches from N = H (47° from the light) past the band edge
   RenderLayer layer;
-  layer.projector = sphere.projector(options);
-  const Image opaque = make_image(64, 64, 255, 255, 255, 255);
-  layer.texture = &opaque;
-  r.scene.set_layers({&layer, 1});
-  const Image gpu = r.render_mask();
+  const Image gpu = sphere.opaque_mask(options, layer);
   const TriangleMesh& m = s.mesh();
   // Where the footprint lies in the shadow band (away from the edge by a margin of N·L that
   // is more than a pixel at this size), and where it lies in the lit band.
