@@ -4,6 +4,8 @@
 
 #include <vtkRenderer.h>
 
+#include "glint/geometry/builtin_id.hpp"
+
 #include "document/studio_document.hpp"
 
 namespace glint::ui {
@@ -48,10 +50,8 @@ void SceneController::document_changed() {
   renderer_->set_base_color(d.base_color);
   if (d.ramp != ramp_) {
     ramp_ = d.ramp;
-    const std::string prefix = "builtin:";
     try {
-      renderer_->set_ramp(
-          builtin_ramp(d.ramp.rfind(prefix, 0) == 0 ? d.ramp.substr(prefix.size()) : d.ramp));
+      renderer_->set_ramp(builtin_ramp(builtin_name(d.ramp).value_or(d.ramp)));
     } catch (const std::invalid_argument&) {
       renderer_->set_ramp(builtin_ramp("three-band"));
     }

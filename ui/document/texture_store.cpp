@@ -3,17 +3,14 @@
 #include <set>
 #include <stdexcept>
 
+#include "glint/geometry/builtin_id.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 namespace glint::ui {
 
-namespace {
-constexpr const char* kBuiltinPrefix = "builtin:";
-}
-
 bool TextureStore::is_builtin(const std::string& id) {
-  return id.rfind(kBuiltinPrefix, 0) == 0;
+  return builtin_name(id).has_value();
 }
 
 void TextureStore::clear() {
@@ -25,8 +22,7 @@ TextureStore::Entry& TextureStore::entry(const std::string& id) {
   if (!e.image && e.error.empty()) {
     try {
       if (is_builtin(id))
-        e.image = std::make_unique<Image>(
-            make_builtin_texture(id.substr(std::string(kBuiltinPrefix).size())));
+        e.image = std::make_unique<Image>(make_builtin_texture(*builtin_name(id)));
       else
         e.image = std::make_unique<Image>(read_highlight_texture(file_for(id)));
       e.version = ++next_version_;

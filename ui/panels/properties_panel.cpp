@@ -11,6 +11,7 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include "glint/geometry/builtin_id.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "document/studio_document.hpp"
@@ -45,7 +46,7 @@ PropertiesPanel::PropertiesPanel(StudioDocument& document, QWidget* parent)
   auto* texture_row = new QHBoxLayout;
   texture_ = new QComboBox(look);
   for (const std::string& name : builtin_texture_names())
-    texture_->addItem(QString::fromStdString(name), QString::fromStdString("builtin:" + name));
+    texture_->addItem(QString::fromStdString(name), QString::fromStdString(builtin_id(name)));
   auto* paint = new QPushButton(tr("Paint…"), look);
   paint->setToolTip(tr("Open the texture in the painter"));
   texture_row->addWidget(texture_, 1);

@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 #include <glm/geometric.hpp>
 
+#include "glint/geometry/builtin_id.hpp"
 #include "glint/geometry/toon_ramp.hpp"
 
 #include "document/studio_document.hpp"
@@ -54,7 +55,7 @@ ScenePanel::ScenePanel(StudioDocument& document, QWidget* parent)
   auto* shading_form = new QFormLayout(shading);
   ramp_ = new QComboBox(shading);
   for (const std::string& name : builtin_ramp_names())
-    ramp_->addItem(QString::fromStdString(name), QString::fromStdString("builtin:" + name));
+    ramp_->addItem(QString::fromStdString(name), QString::fromStdString(builtin_id(name)));
   shading_form->addRow(tr("Ramp"), ramp_);
   base_ = new ColorButton(shading);
   shading_form->addRow(tr("Base colour"), base_);

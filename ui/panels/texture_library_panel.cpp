@@ -11,6 +11,7 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include "glint/geometry/builtin_id.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/render/highlight_textures.hpp"
 
@@ -65,7 +66,7 @@ TextureLibraryPanel::TextureLibraryPanel(StudioDocument& document, QWidget* pare
     auto* item = new QListWidgetItem(
         QPixmap::fromImage(texture_preview(make_builtin_texture(name, 128), 56)),
         QString::fromStdString(name), list_);
-    item->setData(Qt::UserRole, QString::fromStdString("builtin:" + name));
+    item->setData(Qt::UserRole, QString::fromStdString(builtin_id(name)));
   }
   builtin_count_ = list_->count();
   column->addWidget(list_, 1);

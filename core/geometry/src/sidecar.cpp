@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/geometry/atomic_file.hpp"
+#include "glint/geometry/builtin_id.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/file_set.hpp"
 #include "glint/geometry/toon_ramp.hpp"
@@ -214,7 +215,7 @@ HighlightLayer read_layer(const Field& f) {
                  : HighlightMethod::HalfwayVector;
   const Field texture = f["texture"];
   l.texture = texture.string(kSidecarMaxPath);
-  if (l.texture.rfind("builtin:", 0) != 0) l.texture = texture.relative_path();
+  if (!builtin_name(l.texture)) l.texture = texture.relative_path();
   l.color = f["color"].vec3(0, 1);
   l.intensity = float(f["intensity"].number(0, 10));
   const std::string blend = f["blend"].choice({"normal", "add", "screen"});
@@ -422,12 +423,12 @@ HighlightDocument read_document(const Json& j, const std::string& name) {
   d.camera.view_angle = camera["view_angle"].number(1, 170);
   const Field ramp = root["shading"]["ramp"];
   d.ramp = ramp.string();
-  const std::string ramp_name = d.ramp.rfind("builtin:", 0) == 0 ? d.ramp.substr(8) : d.ramp;
+  const std::string ramp_name = builtin_name(d.ramp).value_or(d.ramp);
   const auto& ramps = builtin_ramp_names();
   if (std::find(ramps.begin(), ramps.end(), ramp_name) == ramps.end()) {
     std::string all;
     for (const std::string& r : ramps)
-      all += (all.empty() ? "builtin:" : ", builtin:") + r;
+      all += (all.empty() ? "" : ", ") + builtin_id(r);
     ramp.fail("unknown ramp '" + d.ramp + "' (known: " + all + ")");
   }
   d.base_color = root["shading"]["base_color"].vec3(0, 1);

@@ -15,4 +15,9 @@ inline std::optional<std::string> builtin_name(std::string_view id) {
   return std::string(id.substr(kBuiltinPrefix.size()));
 }
 
+// "builtin:NAME".
+inline std::string builtin_id(std::string_view name) {
+  return std::string(kBuiltinPrefix) + std::string(name);
+}
+
 }  // namespace glint
