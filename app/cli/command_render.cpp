@@ -7,6 +7,7 @@
 #include <vtkRenderer.h>
 
 #include "glint/geometry/builtin_id.hpp"
+#include "glint/geometry/elapsed.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/maximal_intensity.hpp"
 #include "glint/geometry/mesh_io.hpp"
@@ -103,10 +104,6 @@ ToonRamp load_ramp(const std::string& spec) {
   } catch (const std::invalid_argument& e) {
     throw UsageError("--ramp", e.what());
   }
-}
-
-double ms_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
 }  // namespace

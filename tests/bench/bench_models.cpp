@@ -50,21 +50,26 @@ const TriangleMesh& million_triangle_raw_scan() {
   return mesh;
 }
 
+namespace {
+
+// The mesh as an OFF file in the temp folder; its path.
+std::string written_to_temp(const TriangleMesh& mesh, const char* name) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  save_mesh_off(mesh, path);
+  return path.string();
+}
+
+}  // namespace
+
 const std::string& million_triangle_raw_scan_file() {
-  static const std::string file = [] {
-    const auto path = std::filesystem::temp_directory_path() / "glint-bench-raw-scan-1m.off";
-    save_mesh_off(million_triangle_raw_scan(), path);
-    return path.string();
-  }();
+  static const std::string file =
+      written_to_temp(million_triangle_raw_scan(), "glint-bench-raw-scan-1m.off");
   return file;
 }
 
 const std::string& million_triangle_file() {
-  static const std::string file = [] {
-    const auto path = std::filesystem::temp_directory_path() / "glint-bench-bunny-1m.off";
-    save_mesh_off(million_triangle_mesh(), path);
-    return path.string();
-  }();
+  static const std::string file =
+      written_to_temp(million_triangle_mesh(), "glint-bench-bunny-1m.off");
   return file;
 }
 

@@ -23,6 +23,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "glint/geometry/elapsed.hpp"
 #include "glint/render/camera_setup.hpp"
 #include "glint/render/offscreen_window.hpp"
 
@@ -36,11 +37,6 @@ namespace glint::bench {
 namespace {
 
 constexpr int kWidth = 1280, kHeight = 720;
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 std::filesystem::path demo_model() {
   return std::filesystem::path(GLINT_MODELS_DIR) / "cgal/bear.off";

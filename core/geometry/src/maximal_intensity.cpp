@@ -8,15 +8,13 @@
 
 #include <glm/geometric.hpp>
 
+#include "glint/geometry/elapsed.hpp"
+
 namespace glint {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 bool in_mask(const MaximaOptions& o, Index f) {
   return !o.face_mask || (*o.face_mask)[f] != 0;

@@ -3,20 +3,12 @@
 #include <chrono>
 
 #include "glint/geometry/document_check.hpp"
+#include "glint/geometry/elapsed.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/sha256.hpp"
 #include "glint/geometry/sidecar.hpp"
 
 namespace glint {
-
-namespace {
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-}  // namespace
 
 bool is_sidecar_file(const std::filesystem::path& file) {
   const std::string name = file.filename().string();
