@@ -28,6 +28,7 @@ include(GlintCompileOptions)
 set(GLINT_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/.cache/models" CACHE PATH
     "Folder with the third-party test models")
 
+add_subdirectory(core/animation)
 add_subdirectory(core/geometry)
 if(NOT GLINT_CORE_ONLY)
   # Components must be listed: without a list, Debian's VTK drags in its Qt5 module.

@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
+add_subdirectory(animation)
 add_subdirectory(unit)
 add_subdirectory(fuzz)
 if(TARGET glint_render)

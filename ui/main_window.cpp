@@ -57,6 +57,7 @@ bool is_model_name(const QString& file) {
 HighlightDocument starter_document() {
   HighlightDocument d;
   HighlightLayer layer;
+  layer.id = 1;
   layer.name = "Highlight 1";
   layer.texture = "builtin:star";
   d.layers.push_back(layer);

@@ -1,4 +1,5 @@
-# glint_core: the geometry core. OpenMesh, GLM, OpenMP and nlohmann-json only: no Qt, no VTK.
+# glint_core: the geometry core. OpenMesh, GLM, OpenMP, nlohmann-json and glint_animation (the
+# document's keys) only: no Qt, no VTK.
 find_package(OpenMesh REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenMP REQUIRED)
@@ -9,6 +10,8 @@ add_library(glint_core STATIC
   src/atomic_file.cpp
   src/curvature.cpp
   src/direction_field.cpp
+  src/document_at_frame.cpp
+  src/document_channels.cpp
   src/document_check.cpp
   src/error.cpp
   src/face_clusters.cpp
@@ -42,5 +45,5 @@ add_library(glint_core STATIC
 )
 add_library(glint::core ALIAS glint_core)
 target_include_directories(glint_core PUBLIC include PRIVATE src)
-target_link_libraries(glint_core PUBLIC glm::glm PRIVATE OpenMeshCore OpenMeshTools OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+target_link_libraries(glint_core PUBLIC glm::glm glint::animation PRIVATE OpenMeshCore OpenMeshTools OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 glint_target_defaults(glint_core)

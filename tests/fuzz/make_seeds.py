@@ -93,6 +93,9 @@ write("sidecar", "one_layer.glint.json", json.dumps(sidecar, indent=2) + "\n")
 compact = dict(sidecar)
 compact["layers"] = []
 write("sidecar", "no_layers.glint.json", json.dumps(compact, separators=(",", ":")))
+# Version 2: the shipped example shot, keys on the light and on several layer channels.
+example = here.parent.parent / "resources/examples/bear-turntable.glint.json"
+write("sidecar", "keyed_shot.glint.json", example.read_text())
 
 def png(width, height, colour_type, channels, bit_depth=8, palette=None):
     def chunk(kind, body):

@@ -12,6 +12,7 @@ add_executable(glint_unit_tests
   test_bad_input.cpp
   test_curvature.cpp
   test_curvature_fidelity.cpp
+  test_document_at_frame.cpp
   test_every_model.cpp
   test_file_set.cpp
   test_halfway.cpp
@@ -27,14 +28,17 @@ add_executable(glint_unit_tests
   test_projector.cpp
   test_sidecar.cpp
   test_sidecar_findings.cpp
+  test_sidecar_keys.cpp
   test_surface_pick.cpp
   test_topology.cpp
 )
 # OpenMesh's readers are the independent reference the parsers are compared with.
-target_link_libraries(glint_unit_tests PRIVATE glint_test_support GTest::gtest_main OpenMeshCore)
+target_link_libraries(glint_unit_tests PRIVATE glint_test_support GTest::gtest_main OpenMeshCore
+                                               nlohmann_json::nlohmann_json)
 target_compile_definitions(glint_unit_tests PRIVATE
   GLINT_SCHEMA_VALIDATOR="${PROJECT_SOURCE_DIR}/tests/schema/validate_sidecars.py"
-  GLINT_SIDECAR_SCHEMA="${PROJECT_SOURCE_DIR}/docs/sidecar.schema.json")
+  GLINT_SIDECAR_SCHEMA="${PROJECT_SOURCE_DIR}/docs/sidecar.schema.json"
+  GLINT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 glint_target_defaults(glint_unit_tests)
 gtest_discover_tests(glint_unit_tests
   PROPERTIES LABELS unit TIMEOUT 600
@@ -44,7 +48,9 @@ gtest_discover_tests(glint_unit_tests
 add_executable(glint_cli_tests test_cli.cpp)
 target_link_libraries(glint_cli_tests PRIVATE glint_test_support GTest::gtest_main
                                               nlohmann_json::nlohmann_json)
-target_compile_definitions(glint_cli_tests PRIVATE GLINT_CLI="$<TARGET_FILE:glint>")
+target_compile_definitions(glint_cli_tests PRIVATE GLINT_CLI="$<TARGET_FILE:glint>"
+  GLINT_SCHEMA_VALIDATOR="${PROJECT_SOURCE_DIR}/tests/schema/validate_sidecars.py"
+  GLINT_TRACK_SCHEMA="${PROJECT_SOURCE_DIR}/docs/key-track.schema.json")
 add_dependencies(glint_cli_tests glint)
 glint_target_defaults(glint_cli_tests)
 gtest_discover_tests(glint_cli_tests PROPERTIES LABELS unit TIMEOUT 600 DISCOVERY_TIMEOUT 60)

@@ -28,6 +28,7 @@ HighlightDocument sample() {
   d.sigma = 0.85;
   d.projector_radius = 0.12;
   HighlightLayer a;
+  a.id = 1;
   a.name = "Head star";
   a.texture = "textures/my star.png";
   a.region.kind = LayerRegion::Kind::Faces;
@@ -38,6 +39,7 @@ HighlightDocument sample() {
   a.offsets.scale_v = 1.5f;
   a.blend = BlendMode::Screen;
   HighlightLayer b;
+  b.id = 2;
   b.name = "Band";
   b.method = HighlightMethod::HalfwayVector;
   b.visible = false;
@@ -118,8 +120,9 @@ TEST_P(InvalidSidecar, NamesTheFieldAndTheReason) {
 INSTANTIATE_TEST_SUITE_P(
     Fixtures, InvalidSidecar,
     ::testing::Values(
-        BadSidecar{"newer.glint.json",
-                   "/version: written by a newer Glint (version 2); this one reads version 1 only"},
+        BadSidecar{
+            "newer.glint.json",
+            "/version: written by a newer Glint (version 3); this one reads versions 1 to 2"},
         BadSidecar{"not-json.glint.json",
                    "line 4, column 12: not valid JSON (syntax error while parsing value - invalid "
                    "literal)"},

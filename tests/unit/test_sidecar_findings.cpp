@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "glint/geometry/document_channels.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/sidecar.hpp"
 
@@ -184,6 +185,19 @@ TEST(SidecarSchema, WrittenFilesValidateAndRefusedOnesDoNot) {
   documents[1].layers = {band, painted};
   documents[2].layers.clear();
   documents[2].model_file = "models/cm/elk.obj";
+  // Keys on every kind of channel.
+  documents.push_back(documents[1]);
+  HighlightDocument& keyed = documents.back();
+  keyed.timeline = {10, 80, 25, 40};
+  keyed.light_keys = {{10, {1e4, -5e3, 2e3}}, {80, {0, 10, 0}, Interpolation::Linear}};
+  Orbit orbit;
+  orbit.position = {0, 0, 5};
+  keyed.camera_keys = {{10, orbit, Interpolation::Ease}};
+  for (const LayerChannelInfo& c : layer_channels())
+    keyed.layers[1].keys[c.channel] = {{10, c.min}, {80, c.max, Interpolation::Constant}};
+  keyed.layers[1].keys.color = {{12, {0.5, 1, 0}}};
+  keyed.layers[1].keys.visible = {{10, false}, {11, true}};
+  keyed.layers[1].keys.texture = {{10, "builtin:sparkle"}, {20, "bear.textures/star-2.png"}};
   std::string files;
   for (std::size_t i = 0; i < documents.size(); ++i) {
     const std::filesystem::path file = dir / ("written-" + std::to_string(i) + ".glint.json");
@@ -193,7 +207,10 @@ TEST(SidecarSchema, WrittenFilesValidateAndRefusedOnesDoNot) {
   const std::string validate = std::string("/usr/bin/python3 '") + GLINT_SCHEMA_VALIDATOR + "' '"
                                + GLINT_SIDECAR_SCHEMA + "'";
   const std::string valid_fixture = test::test_data_path("sidecar/valid.glint.json").string();
-  EXPECT_EQ(std::system((validate + files + " '" + valid_fixture + "'").c_str()), 0);
+  const std::string example =
+      (std::filesystem::path(GLINT_EXAMPLES_DIR) / "bear-turntable.glint.json").string();
+  EXPECT_EQ(std::system((validate + files + " '" + valid_fixture + "' '" + example + "'").c_str()),
+            0);
   const std::string refused =
       repro("sidecar_accepts_1e300_color_cannot_reload.glint.json").string();
   EXPECT_NE(std::system((validate + " '" + refused + "' 2>/dev/null").c_str()), 0);

@@ -133,6 +133,7 @@ void LayersPanel::add_layer() {
   if (!document_.has_model() || int(document_.highlights().layers.size()) >= kMaxLayers) return;
   const int index = int(document_.highlights().layers.size());
   HighlightLayer layer;
+  layer.id = next_layer_id(document_.highlights());
   layer.name = tr("Highlight %1").arg(index + 1).toStdString();
   static const char* const kTextures[] = {"builtin:star", "builtin:soft-disc", "builtin:sparkle",
                                           "builtin:streak"};

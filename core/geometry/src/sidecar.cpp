@@ -16,6 +16,7 @@
 
 #include "glint/geometry/atomic_file.hpp"
 #include "glint/geometry/builtin_id.hpp"
+#include "glint/geometry/document_channels.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/file_set.hpp"
 #include "glint/geometry/toon_ramp.hpp"
@@ -63,8 +64,42 @@ Json pair(float a, float b) {
   return Json::array({a, b});
 }
 
+template <class T, class Value>
+Json keys_json(const Track<T>& track, Value value) {
+  Json keys = Json::array();
+  for (const Key<T>& k : track) {
+    Json key;
+    key["frame"] = k.frame;
+    value(key, k.value);
+    key["interpolation"] = to_string(k.interpolation);
+    keys.push_back(std::move(key));
+  }
+  return keys;
+}
+
+Json dvec(const glm::dvec3& v) {
+  return Json::array({v.x, v.y, v.z});
+}
+
+Json layer_keys_json(const LayerKeys& keys) {
+  Json j = Json::object();
+  for (const LayerChannelInfo& c : layer_channels())
+    if (!keys[c.channel].empty())
+      j[c.name] = keys_json(keys[c.channel], [](Json& key, double v) { key["value"] = v; });
+  if (!keys.color.empty())
+    j["color"] =
+        keys_json(keys.color, [](Json& key, const glm::dvec3& v) { key["value"] = dvec(v); });
+  if (!keys.visible.empty())
+    j["visible"] = keys_json(keys.visible, [](Json& key, bool v) { key["value"] = v; });
+  if (!keys.texture.empty())
+    j["texture"] =
+        keys_json(keys.texture, [](Json& key, const std::string& v) { key["value"] = v; });
+  return j;
+}
+
 Json layer_json(const HighlightLayer& l) {
   Json j;
+  j["id"] = l.id;
   j["name"] = l.name;
   j["visible"] = l.visible;
   j["solo"] = l.solo;
@@ -104,6 +139,7 @@ Json layer_json(const HighlightLayer& l) {
                 {"square", {{"sigma", a.square_sigma}, {"n", a.square_n}}}};
   j["threshold"] = l.threshold;
   j["softness"] = l.softness;
+  j["keys"] = layer_keys_json(l.keys);
   return j;
 }
 
@@ -126,6 +162,13 @@ class Field {
   bool has(const char* key) const { return value_.is_object() && value_.contains(key); }
   Field at(std::size_t i) const {
     return Field(value_[i], pointer_ + "/" + std::to_string(i), file_);
+  }
+  // A member under a key read from the file: escaped for the pointer (RFC 6901).
+  Field member(const std::string& key, const Json& value) const {
+    std::string escaped;
+    for (char c : key)
+      escaped += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+    return Field(value, pointer_ + "/" + escaped, file_);
   }
 
   const Json& json() const { return value_; }
@@ -167,6 +210,15 @@ class Field {
     if (v > 0xfffffffeull) fail("number too large");
     return static_cast<std::uint32_t>(v);
   }
+  int whole(int lo, int hi) const {
+    const double x = number(lo, hi);
+    if (x != std::floor(x)) fail("expected a whole number");
+    return int(x);
+  }
+  glm::dvec3 dvec3(double lo = -kFloatMax, double hi = kFloatMax) const {
+    if (!value_.is_array() || value_.size() != 3) fail("expected 3 numbers");
+    return glm::dvec3(at(0).number(lo, hi), at(1).number(lo, hi), at(2).number(lo, hi));
+  }
   glm::vec3 vec3(double lo = -kFloatMax, double hi = kFloatMax) const {
     if (!value_.is_array() || value_.size() != 3) fail("expected 3 numbers");
     return glm::vec3(at(0).real(lo, hi), at(1).real(lo, hi), at(2).real(lo, hi));
@@ -205,8 +257,114 @@ class Field {
   const std::string& file_;
 };
 
-HighlightLayer read_layer(const Field& f) {
+// Counts the keys of a whole document against kSidecarMaxKeys before any is read.
+class KeyBudget {
+ public:
+  void take(const Field& keys, std::size_t n) {
+    used_ += n;
+    if (used_ > kSidecarMaxKeys)
+      keys.fail(std::to_string(used_) + " keys so far; a document holds at most "
+                + std::to_string(kSidecarMaxKeys));
+  }
+
+ private:
+  std::size_t used_ = 0;
+};
+
+// The parts of a file that keys are checked against.
+struct KeyContext {
+  const Timeline& timeline;
+  KeyBudget& budget;
+};
+
+std::string frame_range(const Timeline& t) {
+  return std::to_string(t.first) + "–" + std::to_string(t.last);
+}
+
+template <class T, class ReadValue>
+Track<T> read_track(const Field& keys, KeyContext& context, ReadValue read_value) {
+  const std::size_t n = keys.size("keys");
+  context.budget.take(keys, n);
+  Track<T> track;
+  track.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Field key = keys.at(i);
+    if (!key.json().is_object())
+      key.fail("expected a key: an object with frame, value, interpolation");
+    const Field frame_field = key["frame"];
+    const int frame = frame_field.whole(kTimelineMinFrame, kTimelineMaxFrame);
+    if (frame < context.timeline.first || frame > context.timeline.last)
+      frame_field.fail("frame " + std::to_string(frame) + " lies outside the frame range "
+                       + frame_range(context.timeline));
+    if (!track.empty() && frame == track.back().frame)
+      frame_field.fail("a second key on frame " + std::to_string(frame));
+    if (!track.empty() && frame < track.back().frame)
+      frame_field.fail("frame " + std::to_string(frame) + " follows frame "
+                       + std::to_string(track.back().frame) + "; keys must be in frame order");
+    T value = read_value(key);
+    const Field how = key["interpolation"];
+    const std::optional<Interpolation> interpolation = parse_interpolation(how.string());
+    if (!interpolation)
+      how.fail("unknown interpolation '" + how.string()
+               + "' (known: constant, linear, smooth, ease)");
+    track.push_back({frame, std::move(value), *interpolation});
+  }
+  return track;
+}
+
+std::string known_layer_channels() {
+  std::string all;
+  for (const LayerChannelInfo& c : layer_channels())
+    all += std::string(c.name) + ", ";
+  return all + "color, visible, texture";
+}
+
+LayerKeys read_layer_keys(const Field& f, KeyContext& context) {
+  if (!f.json().is_object()) f.fail("expected an object of channels");
+  LayerKeys keys;
+  for (const auto& [name, value] : f.json().items()) {
+    const Field track = f.member(name, value);
+    if (const std::optional<LayerChannel> c = parse_layer_channel(name)) {
+      const LayerChannelInfo& info = channel_info(*c);
+      keys[*c] = read_track<double>(track, context, [&](const Field& key) {
+        return key["value"].number(info.min, info.max);
+      });
+    } else if (name == "color") {
+      keys.color = read_track<glm::dvec3>(
+          track, context, [](const Field& key) { return key["value"].dvec3(0, 1); });
+    } else if (name == "visible") {
+      keys.visible =
+          read_track<bool>(track, context, [](const Field& key) { return key["value"].boolean(); });
+    } else if (name == "texture") {
+      keys.texture = read_track<std::string>(track, context, [](const Field& key) {
+        const Field texture = key["value"];
+        const std::string id = texture.string(kSidecarMaxPath);
+        return builtin_name(id) ? id : texture.relative_path();
+      });
+    } else {
+      track.fail("unknown channel '" + name + "' (known: " + known_layer_channels() + ")");
+    }
+  }
+  return keys;
+}
+
+// A camera's position, focal point and up that make a view (also checked for every camera key).
+void check_view(const Field& camera, const glm::dvec3& position, const glm::dvec3& focal_point,
+                const glm::dvec3& view_up) {
+  const glm::dvec3 view = focal_point - position;
+  if (!(glm::length(view) > 0))
+    camera["focal_point"].fail("the camera's position and focal point are the same point");
+  if (!(glm::length(view_up) > 0)) camera["view_up"].fail("view up must not be zero");
+  if (!(glm::length(glm::cross(glm::normalize(view), glm::normalize(view_up))) > 1e-6))
+    camera["view_up"].fail("view up is parallel to the viewing direction");
+}
+
+HighlightLayer read_layer(const Field& f, int version, KeyContext& context) {
   HighlightLayer l;
+  if (version >= 2) {
+    l.id = f["id"].index();
+    if (l.id == 0) f["id"].fail("layer ids start at 1");
+  }
   l.name = f["name"].string();
   l.visible = f["visible"].boolean();
   l.solo = f["solo"].boolean();
@@ -266,24 +424,48 @@ HighlightLayer read_layer(const Field& f) {
     a["square"]["n"].fail("expected a whole number");
   l.threshold = float(f["threshold"].number(-1, 1));
   l.softness = float(f["softness"].number(0, 1));
+  if (version >= 2) l.keys = read_layer_keys(f["keys"], context);
   return l;
 }
 
 }  // namespace
 
-std::string sidecar_to_json(const HighlightDocument& d) {
+std::string sidecar_to_json(const HighlightDocument& document) {
+  // Layers without an id yet get the next free ones, so that every file names its layers.
+  HighlightDocument with_ids;
+  const bool unnamed = std::any_of(document.layers.begin(), document.layers.end(),
+                                   [](const HighlightLayer& l) { return l.id == 0; });
+  if (unnamed) {
+    with_ids = document;
+    assign_layer_ids(with_ids);
+  }
+  const HighlightDocument& d = unnamed ? with_ids : document;
   Json j;
   j["format"] = kSidecarFormat;
   j["version"] = kSidecarVersion;
   j["model"] = {{"file", d.model_file}, {"sha256", d.model_sha256}};
+  j["timeline"] = {{"first", d.timeline.first},
+                   {"last", d.timeline.last},
+                   {"fps", d.timeline.fps},
+                   {"current", d.timeline.current}};
   j["light"] = {{"type", d.light.kind == Light::Kind::Point ? "point" : "directional"},
-                {"vector", vec(d.light.vector)}};
+                {"vector", vec(d.light.vector)},
+                {"keys", keys_json(d.light_keys, [](Json& key, const glm::dvec3& v) {
+                   key["value"] = dvec(v);
+                 })}};
   j["camera"] = {{"projection", d.camera.perspective ? "perspective" : "orthographic"},
                  {"position", vec(d.camera.position)},
                  {"focal_point", vec(d.camera.focal_point)},
                  {"view_up", vec(d.camera.view_up)},
                  {"parallel_scale", d.camera.parallel_scale},
-                 {"view_angle", d.camera.view_angle}};
+                 {"view_angle", d.camera.view_angle},
+                 {"keys", keys_json(d.camera_keys, [](Json& key, const Orbit& o) {
+                    key["position"] = dvec(o.position);
+                    key["focal_point"] = dvec(o.focal_point);
+                    key["view_up"] = dvec(o.view_up);
+                    key["parallel_scale"] = o.parallel_scale;
+                    key["view_angle"] = o.view_angle;
+                  })}};
   j["shading"] = {{"ramp", d.ramp}, {"base_color", vec(d.base_color)}};
   j["projector"] = {{"sigma", d.sigma}, {"radius", d.projector_radius}};
   Json layers = Json::array();
@@ -388,9 +570,24 @@ HighlightDocument read_document(const Json& j, const std::string& name) {
   if (version > kSidecarVersion)
     throw InputError(name, "/version",
                      "written by a newer Glint (version " + shortest(version)
-                         + "); this one reads version " + std::to_string(kSidecarVersion)
-                         + " only");
+                         + "); this one reads versions 1 to " + std::to_string(kSidecarVersion));
   HighlightDocument d;
+  const int v = int(version);
+  if (v >= 2) {
+    const Field t = root["timeline"];
+    d.timeline.first = t["first"].whole(kTimelineMinFrame, kTimelineMaxFrame);
+    d.timeline.last = t["last"].whole(kTimelineMinFrame, kTimelineMaxFrame);
+    if (d.timeline.last < d.timeline.first)
+      t["last"].fail("the last frame (" + std::to_string(d.timeline.last)
+                     + ") comes before the first (" + std::to_string(d.timeline.first) + ")");
+    d.timeline.fps = t["fps"].number(kTimelineMinFps, kTimelineMaxFps);
+    d.timeline.current = t["current"].whole(kTimelineMinFrame, kTimelineMaxFrame);
+    if (d.timeline.current < d.timeline.first || d.timeline.current > d.timeline.last)
+      t["current"].fail("frame " + std::to_string(d.timeline.current)
+                        + " lies outside the frame range " + frame_range(d.timeline));
+  }
+  KeyBudget budget;
+  KeyContext keys{d.timeline, budget};
   d.model_file = root["model"]["file"].relative_path();
   d.model_sha256 = root["model"]["sha256"].string();
   if (!d.model_sha256.empty()
@@ -406,21 +603,34 @@ HighlightDocument read_document(const Json& j, const std::string& name) {
   } else {
     d.light = Light::point(lv);
   }
+  if (v >= 2)
+    d.light_keys = read_track<glm::dvec3>(root["light"]["keys"], keys, [&](const Field& key) {
+      const glm::dvec3 value = key["value"].dvec3();
+      if (light == "directional" && !(glm::length(value) > 1e-12))
+        key["value"].fail("direction must not be zero");
+      return value;
+    });
   const Field camera = root["camera"];
   d.camera.perspective =
       camera["projection"].choice({"orthographic", "perspective"}) == "perspective";
   d.camera.position = camera["position"].vec3();
   d.camera.focal_point = camera["focal_point"].vec3();
   d.camera.view_up = camera["view_up"].vec3();
-  const glm::dvec3 view = glm::dvec3(d.camera.focal_point) - glm::dvec3(d.camera.position);
-  const glm::dvec3 up = glm::dvec3(d.camera.view_up);
-  if (!(glm::length(view) > 0))
-    camera["focal_point"].fail("the camera's position and focal point are the same point");
-  if (!(glm::length(up) > 0)) camera["view_up"].fail("view up must not be zero");
-  if (!(glm::length(glm::cross(glm::normalize(view), glm::normalize(up))) > 1e-6))
-    camera["view_up"].fail("view up is parallel to the viewing direction");
+  check_view(camera, glm::dvec3(d.camera.position), glm::dvec3(d.camera.focal_point),
+             glm::dvec3(d.camera.view_up));
   d.camera.parallel_scale = camera["parallel_scale"].number(1e-9, 1e9);
   d.camera.view_angle = camera["view_angle"].number(1, 170);
+  if (v >= 2)
+    d.camera_keys = read_track<Orbit>(camera["keys"], keys, [](const Field& key) {
+      Orbit o;
+      o.position = key["position"].dvec3();
+      o.focal_point = key["focal_point"].dvec3();
+      o.view_up = key["view_up"].dvec3();
+      check_view(key, o.position, o.focal_point, o.view_up);
+      o.parallel_scale = key["parallel_scale"].number(1e-9, 1e9);
+      o.view_angle = key["view_angle"].number(1, 170);
+      return o;
+    });
   const Field ramp = root["shading"]["ramp"];
   d.ramp = ramp.string();
   const std::string ramp_name = builtin_name(d.ramp).value_or(d.ramp);
@@ -439,8 +649,18 @@ HighlightDocument read_document(const Json& j, const std::string& name) {
   if (n > kSidecarMaxLayers)
     layers.fail(std::to_string(n) + " layers; a document holds at most "
                 + std::to_string(kSidecarMaxLayers));
-  for (std::size_t i = 0; i < n; ++i)
-    d.layers.push_back(read_layer(layers.at(i)));
+  std::vector<std::pair<std::uint32_t, std::size_t>> ids;  // id, layer
+  for (std::size_t i = 0; i < n; ++i) {
+    d.layers.push_back(read_layer(layers.at(i), v, keys));
+    if (v < 2) continue;
+    const std::uint32_t id = d.layers.back().id;
+    for (const auto& [other, at] : ids)
+      if (other == id)
+        layers.at(i)["id"].fail("layer id " + std::to_string(id) + " is used twice (also /layers/"
+                                + std::to_string(at) + "/id)");
+    ids.emplace_back(id, i);
+  }
+  assign_layer_ids(d);  // version 1 files have none: 1, 2, … in document order
   return d;
 }
 

@@ -1,9 +1,11 @@
 #pragma once
 // The highlight document an artist edits and saves beside the model (`<model>.glint.json`):
 // the light, the camera, and the highlight layers with their regions, textures, colours and the
-// artist's offsets relative to the automatic projector. Pure data; docs/sidecar.md describes the
-// file, and sidecar.hpp reads and writes it.
+// artist's offsets relative to the automatic projector, and the keys that animate them over the
+// document's frame range. Pure data; docs/sidecar.md describes the file, sidecar.hpp reads and
+// writes it, and document_at_frame.hpp evaluates the keys into the still document of one frame.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,6 +13,9 @@
 
 #include <glm/vec3.hpp>
 
+#include "glint/animation/orbit.hpp"
+#include "glint/animation/timeline.hpp"
+#include "glint/animation/track.hpp"
 #include "glint/geometry/anjyo.hpp"
 #include "glint/geometry/halfway.hpp"
 #include "glint/geometry/projector.hpp"
@@ -41,7 +46,46 @@ struct SurfacePoint {
   bool operator==(const SurfacePoint&) const = default;
 };
 
+// A layer's number-valued channels that keys can animate (document_channels.hpp names them).
+enum class LayerChannel {
+  TranslateU,
+  TranslateV,
+  Rotation,
+  ScaleU,
+  ScaleV,
+  Intensity,
+  Threshold,
+  Softness,
+  HalfwayTranslateU,
+  HalfwayTranslateV,
+  HalfwayRotation,
+  HalfwayScaleU,
+  HalfwayScaleV,
+  HalfwaySplitU,
+  HalfwaySplitV,
+  HalfwaySquareSigma,
+};
+inline constexpr std::size_t kLayerChannelCount = 16;
+
+// A layer's keys. Values are in the sidecar's units (degrees for rotations, as the artist types
+// them); a channel without keys keeps the layer's static value.
+struct LayerKeys {
+  std::array<Track<double>, kLayerChannelCount> channels;
+  Track<glm::dvec3> color;
+  Track<bool> visible;         // stepped
+  Track<std::string> texture;  // stepped
+
+  Track<double>& operator[](LayerChannel c) { return channels[std::size_t(c)]; }
+  const Track<double>& operator[](LayerChannel c) const { return channels[std::size_t(c)]; }
+  bool empty() const;
+  std::size_t count() const;  // keys over all channels
+  bool operator==(const LayerKeys&) const = default;
+};
+
 struct HighlightLayer {
+  // Stable for the layer's life: solver state, undo, keys and the sidecar refer to layers by id,
+  // never by position. 0: not yet given one (assign_layer_ids gives it the next free one).
+  std::uint32_t id = 0;
   std::string name = "Highlight";
   bool visible = true;
   bool solo = false;
@@ -59,6 +103,7 @@ struct HighlightLayer {
   AnjyoParams anjyo;         // halfway vector
   float threshold = 0.93f;   // halfway vector: lit where N·H' > threshold
   float softness = 0.f;
+  LayerKeys keys;
 
   bool operator==(const HighlightLayer&) const = default;
 };
@@ -84,8 +129,24 @@ struct HighlightDocument {
   double sigma = 0.9;           // projector sizing
   double projector_radius = 0;  // highlight curvature scale; 0: 5 % of the model's diagonal
   std::vector<HighlightLayer> layers;
+  Timeline timeline;
+  Track<glm::dvec3> light_keys;  // directions (directional light) or positions (point light)
+  Track<Orbit> camera_keys;      // the projection itself is not keyed
 
   bool operator==(const HighlightDocument&) const = default;
+  bool animated() const;  // any key on any channel
 };
+
+// The viewer a camera defines: the eye for perspective, the direction towards it for parallel
+// projection (as the renderer derives it from its camera).
+Viewer viewer_of(const CameraState& camera);
+
+// The layer with this id, or none.
+const HighlightLayer* find_layer(const HighlightDocument& document, std::uint32_t id);
+HighlightLayer* find_layer(HighlightDocument& document, std::uint32_t id);
+// One more than the largest id in use.
+std::uint32_t next_layer_id(const HighlightDocument& document);
+// Gives every layer with id 0 the next free id, in document order.
+void assign_layer_ids(HighlightDocument& document);
 
 }  // namespace glint
