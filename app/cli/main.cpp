@@ -32,6 +32,7 @@ int dispatch(const std::string& command, const glint::cli::Tokens& rest) {
   if (command == "probe") return run_probe(rest, std::cout);
 #ifdef GLINT_WITH_RENDER
   if (command == "render") return run_render(rest, std::cout);
+  if (command == "keys") return run_keys(rest, std::cout);
 #endif
   throw UsageError(command, "unknown command (try 'glint --help')");
 }

@@ -40,6 +40,11 @@ std::string usage(const std::string& command) {
            "  Renders the toon-shaded character with stylised highlights to a PNG (needs an X "
            "display;\n"
            "  headless: xvfb-run -a glint render ...).\n";
+  if (command == "keys")
+    return "usage: glint keys export SIDECAR --format json|csv --out FILE [--frames A-B] [--json]\n"
+           "  The baked track: for every frame and layer the final projector (centre, right, up,\n"
+           "  look, size), texture, colour, intensity and visibility, and for halfway-vector\n"
+           "  layers the evaluated operator values. --frames: a part of the document's range.\n";
   return "usage: glint COMMAND [OPTIONS]\n"
          "commands:\n"
          "  info        mesh counts, defects and size\n"
@@ -47,6 +52,7 @@ std::string usage(const std::string& command) {
          "  curvature   principal curvatures per vertex\n"
          "  probe       maximal-intensity points and highlight projectors\n"
          "  render      toon rendering with stylised highlights, to PNG\n"
+         "  keys        export a highlight document's keys as a baked per-frame track\n"
          "'glint COMMAND --help' describes one command; docs/cli.md has the details.\n";
 }
 

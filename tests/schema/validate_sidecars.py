@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Validates sidecar files against docs/sidecar.schema.json (Debian's python3-jsonschema).
+"""Validates JSON files against a JSON Schema: sidecars (docs/sidecar.schema.json), baked key
+tracks (docs/key-track.schema.json). Debian's python3-jsonschema.
 
 usage: validate_sidecars.py SCHEMA FILE...   exit 0 when every file validates, 1 otherwise.
 """

@@ -9,7 +9,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "glint/geometry/mesh_io.hpp"
+#include "glint/geometry/mesh_report.hpp"
+#include "glint/geometry/sidecar.hpp"
+
 #include "models.hpp"
+#include "shapes.hpp"
 
 namespace {
 
@@ -228,6 +233,146 @@ TEST(Cli, HelpDescribesEveryCommand) {
   for (const char* c : {"check", "info", "curvature", "probe"})
     EXPECT_NE(r.out.find(c), std::string::npos);
   EXPECT_EQ(run("probe --help").status, 0);
+}
+
+// A shot on a sphere of radius 2 far from the origin, seen along +z: the light turns linearly on
+// the great circle from 45° right of the view to 45° left over frames 1–11 (9° per frame), so the
+// maximum sits at c + R·H with H halfway between light and view, at θ/2 = 22.5° − 4.5°·(f − 1);
+// the keyed offset slides the star by translate_u · size_u along its right axis, and the
+// projector's size is the cap 2r of the default radius r = 5 % of the bounding-box diagonal.
+struct KeyedSphereShot {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / "glint-cli-keys";
+  std::filesystem::path sidecar = dir / "sphere.off.glint.json";
+  glm::dvec3 centre{100, -50, 20};
+  double radius = 2;
+  double diagonal = 0;
+
+  KeyedSphereShot() {
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    glint::TriangleMesh mesh = glint::test::make_icosphere(4, radius);
+    for (glm::vec3& p : mesh.positions)
+      p += glm::vec3(centre);
+    glint::save_mesh_off(mesh, dir / "sphere.off");
+    diagonal = glint::bounding_box(mesh).diagonal();
+    glint::HighlightDocument d;
+    d.model_file = "sphere.off";
+    d.timeline = {1, 11, 24, 1};
+    d.camera.position = glm::vec3(centre + glm::dvec3(0, 0, 10));
+    d.camera.focal_point = glm::vec3(centre);
+    d.camera.parallel_scale = 3;
+    const double s = std::sqrt(0.5);
+    d.light_keys = {{1, {s, 0, s}, glint::Interpolation::Linear}, {11, {-s, 0, s}}};
+    glint::HighlightLayer star;
+    star.id = 1;
+    star.name = "Star, keyed";
+    star.keys[glint::LayerChannel::TranslateU] = {{1, 0.0, glint::Interpolation::Linear},
+                                                  {11, 1.0}};
+    glint::HighlightLayer band;
+    band.id = 2;
+    band.method = glint::HighlightMethod::HalfwayVector;
+    band.keys[glint::LayerChannel::HalfwaySplitU] = {{1, 0.0, glint::Interpolation::Linear},
+                                                     {11, 0.3}};
+    d.layers = {star, band};
+    glint::save_sidecar(d, sidecar);
+  }
+  ~KeyedSphereShot() { std::filesystem::remove_all(dir); }
+
+  glm::dvec3 maximum(int frame) const {
+    const double half = (22.5 - 4.5 * (frame - 1)) * M_PI / 180;
+    return centre + radius * glm::dvec3(std::sin(half), 0, std::cos(half));
+  }
+};
+
+glm::dvec3 vec(const nlohmann::json& j) {
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
+// `keys` comes with the renderer (texture sizes fit the projector); a core-only build has neither.
+bool has_keys_command() {
+  return run("keys").err.find("unknown command") == std::string::npos;
+}
+
+TEST(CliKeys, ExportBakesEveryFrameAsComputedByHand) {
+  if (!has_keys_command()) GTEST_SKIP() << "core-only build";
+  const KeyedSphereShot shot;
+  const auto out = shot.dir / "track.json";
+  const CliRun r = run("keys export '" + shot.sidecar.string() + "' --format json --out '"
+                       + out.string() + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out);
+  const auto track = nlohmann::json::parse(in);
+  EXPECT_EQ(track["format"], "glint-key-track");
+  const std::string validate = std::string("/usr/bin/python3 '") + GLINT_SCHEMA_VALIDATOR + "' '"
+                               + GLINT_TRACK_SCHEMA + "' '" + out.string() + "' >/dev/null";
+  EXPECT_EQ(std::system(validate.c_str()), 0) << "docs/key-track.schema.json";
+  ASSERT_EQ(track["samples"].size(), 11u);
+  const double size = 2 * 0.05 * shot.diagonal;
+  for (int f = 1; f <= 11; ++f) {
+    const auto& star = track["samples"][f - 1]["layers"][0];
+    EXPECT_EQ(track["samples"][f - 1]["frame"], f);
+    ASSERT_TRUE(star["found"].get<bool>()) << f;
+    EXPECT_NEAR(star["size"][0].get<double>(), size, 1e-4 * size);
+    const glm::dvec3 right = vec(star["right"]), look = vec(star["look"]);
+    const glm::dvec3 offset = vec(star["center"]) - shot.maximum(f);
+    const double slide = 0.1 * (f - 1) * size;  // translate_u keyed 0 → 1, linear
+    // The maximum on the tessellated sphere lies within 1 % of R of the true point.
+    EXPECT_NEAR(glm::length(offset - slide * right), 0.0, 0.01 * shot.radius) << f;
+    EXPECT_NEAR(glm::dot(look, glm::normalize(shot.maximum(f) - shot.centre)), -1.0, 1e-3);
+    const auto& band = track["samples"][f - 1]["layers"][1];
+    EXPECT_NEAR(band["anjyo"]["split"][0].get<double>(), 0.03 * (f - 1), 1e-6);
+    EXPECT_FALSE(band.contains("center"));
+  }
+}
+
+TEST(CliKeys, CsvHasOneRowPerFrameAndLayerAndFramesSelectARange) {
+  if (!has_keys_command()) GTEST_SKIP() << "core-only build";
+  const KeyedSphereShot shot;
+  const auto out = shot.dir / "track.csv";
+  const CliRun r = run("keys export '" + shot.sidecar.string()
+                       + "' --format csv --frames 3-5 --out '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out);
+  std::string header, line;
+  std::getline(in, header);
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  EXPECT_EQ(header.substr(0, 26), "frame,layer_id,layer_name,");
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) {
+    // Commas outside quotes separate the columns.
+    long separators = 0;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      separators += c == ',' && !quoted;
+    }
+    EXPECT_EQ(separators, columns) << line;
+    rows.push_back(line);
+  }
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[0].substr(0, 23), "3,1,\"Star, keyed\",proje");
+  EXPECT_EQ(rows[5].substr(0, 4), "5,2,");
+}
+
+TEST(CliKeys, BadRangesAndFilesAreRefused) {
+  if (!has_keys_command()) GTEST_SKIP() << "core-only build";
+  const KeyedSphereShot shot;
+  const auto out = (shot.dir / "t.json").string();
+  CliRun r = run("keys export '" + shot.sidecar.string() + "' --frames 5-40 --out '" + out + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("outside the document's range 1-11"), std::string::npos) << r.err;
+  r = run("keys export '" + shot.sidecar.string() + "' --format xml --out '" + out + "'");
+  EXPECT_EQ(r.status, 2);
+  r = run("keys export " + model("cgal/bear.off") + " --out '" + out + "'");
+  EXPECT_EQ(r.status, 2);
+  r = run("keys spin");
+  EXPECT_EQ(r.status, 2);
+  std::ofstream(shot.dir / "bad.glint.json")
+      << "{\"format\": \"glint-highlights\", \"version\": 2}";
+  r = run("keys export '" + (shot.dir / "bad.glint.json").string() + "' --out '" + out + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("bad.glint.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace

@@ -1,0 +1,268 @@
+// glint keys export SIDECAR --format json|csv --out FILE [--frames A-B]: the baked track. For
+// every frame and layer, the final absolute projector (after the automatic frame at the
+// maximum, the keyed offsets and the texture's aspect) and the evaluated values a renderer
+// needs; for halfway-vector layers the evaluated operator values. docs/keys-export.md describes
+// both forms; the frames come from the same evaluation and solver that Studio draws with.
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+#include "glint/geometry/atomic_file.hpp"
+#include "glint/geometry/builtin_id.hpp"
+#include "glint/geometry/document_at_frame.hpp"
+#include "glint/geometry/elapsed.hpp"
+#include "glint/geometry/error.hpp"
+#include "glint/geometry/highlight_solver.hpp"
+#include "glint/geometry/open_model.hpp"
+#include "glint/render/highlight_textures.hpp"
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "json_output.hpp"
+
+namespace glint::cli {
+
+namespace {
+
+constexpr double kDegrees = 180.0 / std::numbers::pi;
+
+struct FrameRange {
+  int first, last;
+};
+
+// "A-B" or "N", inside the document's range.
+FrameRange parse_frames(const std::optional<std::string>& spec, const Timeline& timeline) {
+  if (!spec) return {timeline.first, timeline.last};
+  int a = 0, b = 0;
+  char dash = 0, extra = 0;
+  std::istringstream in(*spec);
+  FrameRange r{};
+  if ((in >> a) && !(in >> dash)) {
+    r = {a, a};
+  } else if (dash == '-' && (in >> b) && !(in >> extra)) {
+    r = {a, b};
+  } else {
+    throw UsageError("--frames", "expected A-B or N (whole frames), found '" + *spec + "'");
+  }
+  if (r.last < r.first) throw UsageError("--frames", "the range ends before it starts");
+  if (r.first < timeline.first || r.last > timeline.last)
+    throw UsageError("--frames", "frames " + *spec + " lie outside the document's range "
+                                     + std::to_string(timeline.first) + "-"
+                                     + std::to_string(timeline.last));
+  return r;
+}
+
+// Texture sizes, for the projector's aspect fit (the frame the renderer draws with).
+class TextureSizes {
+ public:
+  explicit TextureSizes(std::filesystem::path folder) : folder_(std::move(folder)) {}
+  std::pair<int, int> operator()(const std::string& id) {
+    const auto known = sizes_.find(id);
+    if (known != sizes_.end()) return known->second;
+    std::pair<int, int> size{1, 1};
+    if (const std::optional<std::string> name = builtin_name(id)) {
+      if (!is_builtin_texture(*name))
+        throw InputError(id, "", "unknown built-in texture '" + *name + "'");
+      const Image image = make_builtin_texture(*name);
+      size = {image.width, image.height};
+    } else {
+      const Image image = read_highlight_texture(folder_ / id);
+      size = {image.width, image.height};
+    }
+    return sizes_[id] = size;
+  }
+
+ private:
+  std::filesystem::path folder_;
+  std::map<std::string, std::pair<int, int>> sizes_;
+};
+
+// One layer on one frame, as the track reports it.
+struct Sample {
+  int frame;
+  const HighlightLayer* layer;  // evaluated
+  bool drawn;
+  bool found;
+  ProjectorFrame projector;
+};
+
+Json vec3(const glm::vec3& v) {
+  return to_json(v);
+}
+
+Json sample_json(const Sample& s) {
+  const HighlightLayer& l = *s.layer;
+  Json j;
+  j["id"] = l.id;
+  j["visible"] = s.drawn;
+  j["texture"] = l.texture;
+  j["color"] = vec3(l.color);
+  j["intensity"] = tidy(l.intensity);
+  j["blend"] = to_string(l.blend);
+  if (l.method == HighlightMethod::ProjectedTexture) {
+    j["found"] = s.found;
+    if (s.found) {
+      const ProjectorFrame& p = s.projector;
+      j["center"] = vec3(p.center);
+      j["right"] = vec3(p.right);
+      j["up"] = vec3(p.up);
+      j["look"] = vec3(p.look);
+      j["size"] = to_json(p.size);
+      j["depth_range"] = tidy(p.depth_range);
+    }
+  } else {
+    const AnjyoParams& a = l.anjyo;
+    j["anjyo"] = {{"translate", {tidy(a.translate_u), tidy(a.translate_v)}},
+                  {"rotation_degrees", double(a.rotation) * kDegrees},
+                  {"scale", {tidy(a.scale_u), tidy(a.scale_v)}},
+                  {"split", {tidy(a.split_u), tidy(a.split_v)}},
+                  {"square", {{"sigma", tidy(a.square_sigma)}, {"n", a.square_n}}}};
+    j["threshold"] = tidy(l.threshold);
+    j["softness"] = tidy(l.softness);
+  }
+  return j;
+}
+
+const char* const kCsvHeader =
+    "frame,layer_id,layer_name,method,visible,found,center_x,center_y,center_z,right_x,right_y,"
+    "right_z,up_x,up_y,up_z,look_x,look_y,look_z,size_u,size_v,depth_range,texture,color_r,"
+    "color_g,color_b,intensity,blend,anjyo_translate_u,anjyo_translate_v,"
+    "anjyo_rotation_degrees,anjyo_scale_u,anjyo_scale_v,anjyo_split_u,anjyo_split_v,"
+    "anjyo_square_sigma,anjyo_square_n,threshold,softness";
+
+// A number as its shortest round-tripping text (as the JSON form writes it).
+std::string number(double x) {
+  return Json(x).dump();
+}
+std::string number(float x) {
+  return Json(tidy(x)).dump();
+}
+
+// RFC 4180: quoted when it holds a comma, a quote or a line break.
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s)
+    q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+void csv_row(std::ostream& out, const Sample& s) {
+  const HighlightLayer& l = *s.layer;
+  const bool projected = l.method == HighlightMethod::ProjectedTexture;
+  out << s.frame << ',' << l.id << ',' << csv_text(l.name) << ',' << to_string(l.method) << ','
+      << (s.drawn ? "true" : "false") << ',' << (projected && s.found ? "true" : "false");
+  const ProjectorFrame& p = s.projector;
+  const bool frame = projected && s.found;
+  for (const glm::vec3& v : {p.center, p.right, p.up, p.look})
+    for (int c = 0; c < 3; ++c)
+      out << ',' << (frame ? number(v[c]) : "");
+  out << ',' << (frame ? number(p.size.x) : "") << ',' << (frame ? number(p.size.y) : "") << ','
+      << (frame ? number(p.depth_range) : "");
+  out << ',' << csv_text(l.texture);
+  for (int c = 0; c < 3; ++c)
+    out << ',' << number(l.color[c]);
+  out << ',' << number(l.intensity) << ',' << to_string(l.blend);
+  const AnjyoParams& a = l.anjyo;
+  if (projected) {
+    out << std::string(11, ',');  // the 11 halfway-vector columns
+  } else {
+    out << ',' << number(a.translate_u) << ',' << number(a.translate_v) << ','
+        << number(double(a.rotation) * kDegrees) << ',' << number(a.scale_u) << ','
+        << number(a.scale_v) << ',' << number(a.split_u) << ',' << number(a.split_v) << ','
+        << number(a.square_sigma) << ',' << a.square_n << ',' << number(l.threshold) << ','
+        << number(l.softness);
+  }
+  out << '\n';
+}
+
+int run_export(const Tokens& tokens, std::ostream& out) {
+  const Arguments args(tokens, {{"--json"}, {"--format", "--out", "--frames"}, 1, 1},
+                       "keys export");
+  const std::string format = args.value("--format").value_or("json");
+  if (format != "json" && format != "csv")
+    throw UsageError("--format", "expected json or csv, found '" + format + "'");
+  const std::optional<std::string> out_file = args.value("--out");
+  if (!out_file) throw UsageError("--out", "the track's file is required");
+  const std::filesystem::path sidecar = args.positional()[0];
+  if (!is_sidecar_file(sidecar))
+    throw UsageError(sidecar.string(), "expected a highlight document (*.glint.json)");
+  const auto start = std::chrono::steady_clock::now();
+  const std::unique_ptr<LoadedModel> model = open_model(sidecar);
+  if (!model->highlights)
+    throw InputError(sidecar.string(), "",
+                     model->sidecar_problem.empty() ? std::string("no highlight document")
+                                                    : model->sidecar_problem);
+  const HighlightDocument& document = *model->highlights;
+  const FrameRange range = parse_frames(args.value("--frames"), document.timeline);
+  TextureSizes texture_sizes(std::filesystem::absolute(sidecar).parent_path());
+  HighlightSolver solver(*model->surface, *model->curvature);
+
+  Json frames = Json::array();
+  std::ostringstream csv;
+  csv << kCsvHeader << '\n';
+  for (int f = range.first; f <= range.last; ++f) {
+    const HighlightDocument at = document_at_frame(document, f);
+    const std::vector<SolvedLayer>& solved = solver.solve(at, viewer_of(at.camera));
+    bool any_solo = false;
+    for (const HighlightLayer& l : at.layers)
+      any_solo = any_solo || (l.solo && l.visible);
+    Json layers = Json::array();
+    for (std::size_t i = 0; i < at.layers.size(); ++i) {
+      const HighlightLayer& l = at.layers[i];
+      Sample s{f, &l, l.visible && (!any_solo || l.solo), solved[i].found, {}};
+      if (s.found) {
+        const auto [w, h] = texture_sizes(l.texture);
+        s.projector = fit_texture_aspect(solved[i].frame, w, h);
+      }
+      if (format == "json")
+        layers.push_back(sample_json(s));
+      else
+        csv_row(csv, s);
+    }
+    if (format == "json") frames.push_back({{"frame", f}, {"layers", std::move(layers)}});
+  }
+
+  std::string text;
+  if (format == "json") {
+    Json track;
+    track["format"] = "glint-key-track";
+    track["version"] = 1;
+    track["model"] = document.model_file;
+    track["fps"] = document.timeline.fps;
+    track["frames"] = {range.first, range.last};
+    Json layers = Json::array();
+    for (const HighlightLayer& l : document.layers)
+      layers.push_back({{"id", l.id}, {"name", l.name}, {"method", to_string(l.method)}});
+    track["layers"] = std::move(layers);
+    track["samples"] = std::move(frames);
+    text = track.dump(1) + "\n";
+  } else {
+    text = csv.str();
+  }
+  write_file_atomically(*out_file, [&](std::ostream& o) { o << text; });
+
+  Json summary;
+  summary["out"] = *out_file;
+  summary["format"] = format;
+  summary["frames"] = range.last - range.first + 1;
+  summary["layers"] = document.layers.size();
+  summary["ms"] = ms_since(start);
+  print(out, summary, args.flag("--json"));
+  return 0;
+}
+
+}  // namespace
+
+int run_keys(const Tokens& tokens, std::ostream& out) {
+  if (tokens.empty()) throw UsageError("keys", "expected a subcommand: export");
+  const Tokens rest(tokens.begin() + 1, tokens.end());
+  if (tokens[0] == "export") return run_export(rest, out);
+  throw UsageError("keys", "unknown subcommand '" + tokens[0] + "' (known: export)");
+}
+
+}  // namespace glint::cli
