@@ -1,23 +1,30 @@
 // glint keys export SIDECAR --format json|csv --out FILE [--frames A-B]: the baked track. For
-// every frame and layer, the final absolute projector (after the automatic frame at the
+// every frame and layer, the final absolute projector (after the tracked automatic frame at the
 // maximum, the keyed offsets and the texture's aspect) and the evaluated values a renderer
-// needs; for halfway-vector layers the evaluated operator values. docs/keys-export.md describes
-// both forms; the frames come from the same evaluation and solver that Studio draws with.
+// needs; for halfway-vector layers the evaluated operator values.
+// glint keys stability SIDECAR [--frames A-B]: how much each layer's projector turns and moves
+// from frame to frame, and where its maximum jumped. docs/cli.md describes both; the frames come
+// from the same evaluation and shot solver.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <numbers>
 #include <ostream>
 #include <sstream>
+#include <tuple>
+
+#include <glm/geometric.hpp>
 
 #include "glint/geometry/atomic_file.hpp"
 #include "glint/geometry/builtin_id.hpp"
 #include "glint/geometry/document_at_frame.hpp"
 #include "glint/geometry/elapsed.hpp"
 #include "glint/geometry/error.hpp"
-#include "glint/geometry/highlight_solver.hpp"
 #include "glint/geometry/open_model.hpp"
+#include "glint/geometry/shot_solver.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "arguments.hpp"
@@ -87,6 +94,7 @@ struct Sample {
   const HighlightLayer* layer;  // evaluated
   bool drawn;
   bool found;
+  bool jumped;
   ProjectorFrame projector;
 };
 
@@ -105,6 +113,7 @@ Json sample_json(const Sample& s) {
   j["blend"] = to_string(l.blend);
   if (l.method == HighlightMethod::ProjectedTexture) {
     j["found"] = s.found;
+    j["jumped"] = s.jumped;
     if (s.found) {
       const ProjectorFrame& p = s.projector;
       j["center"] = vec3(p.center);
@@ -128,7 +137,8 @@ Json sample_json(const Sample& s) {
 }
 
 const char* const kCsvHeader =
-    "frame,layer_id,layer_name,method,visible,found,center_x,center_y,center_z,right_x,right_y,"
+    "frame,layer_id,layer_name,method,visible,found,jumped,center_x,center_y,center_z,right_x,"
+    "right_y,"
     "right_z,up_x,up_y,up_z,look_x,look_y,look_z,size_u,size_v,depth_range,texture,color_r,"
     "color_g,color_b,intensity,blend,anjyo_translate_u,anjyo_translate_v,"
     "anjyo_rotation_degrees,anjyo_scale_u,anjyo_scale_v,anjyo_split_u,anjyo_split_v,"
@@ -155,7 +165,8 @@ void csv_row(std::ostream& out, const Sample& s) {
   const HighlightLayer& l = *s.layer;
   const bool projected = l.method == HighlightMethod::ProjectedTexture;
   out << s.frame << ',' << l.id << ',' << csv_text(l.name) << ',' << to_string(l.method) << ','
-      << (s.drawn ? "true" : "false") << ',' << (projected && s.found ? "true" : "false");
+      << (s.drawn ? "true" : "false") << ',' << (projected && s.found ? "true" : "false") << ','
+      << (projected && s.jumped ? "true" : "false");
   const ProjectorFrame& p = s.projector;
   const bool frame = projected && s.found;
   for (const glm::vec3& v : {p.center, p.right, p.up, p.look})
@@ -180,6 +191,28 @@ void csv_row(std::ostream& out, const Sample& s) {
   out << '\n';
 }
 
+// A highlight document with its model, and the frames asked for.
+struct Shot {
+  std::filesystem::path sidecar;
+  std::unique_ptr<LoadedModel> model;
+  FrameRange range{};
+  const HighlightDocument& document() const { return *model->highlights; }
+};
+
+Shot open_shot(const Arguments& args) {
+  Shot shot;
+  shot.sidecar = args.positional()[0];
+  if (!is_sidecar_file(shot.sidecar))
+    throw UsageError(shot.sidecar.string(), "expected a highlight document (*.glint.json)");
+  shot.model = open_model(shot.sidecar);
+  if (!shot.model->highlights)
+    throw InputError(shot.sidecar.string(), "",
+                     shot.model->sidecar_problem.empty() ? std::string("no highlight document")
+                                                         : shot.model->sidecar_problem);
+  shot.range = parse_frames(args.value("--frames"), shot.document().timeline);
+  return shot;
+}
+
 int run_export(const Tokens& tokens, std::ostream& out) {
   const Arguments args(tokens, {{"--json"}, {"--format", "--out", "--frames"}, 1, 1},
                        "keys export");
@@ -188,36 +221,30 @@ int run_export(const Tokens& tokens, std::ostream& out) {
     throw UsageError("--format", "expected json or csv, found '" + format + "'");
   const std::optional<std::string> out_file = args.value("--out");
   if (!out_file) throw UsageError("--out", "the track's file is required");
-  const std::filesystem::path sidecar = args.positional()[0];
-  if (!is_sidecar_file(sidecar))
-    throw UsageError(sidecar.string(), "expected a highlight document (*.glint.json)");
   const auto start = std::chrono::steady_clock::now();
-  const std::unique_ptr<LoadedModel> model = open_model(sidecar);
-  if (!model->highlights)
-    throw InputError(sidecar.string(), "",
-                     model->sidecar_problem.empty() ? std::string("no highlight document")
-                                                    : model->sidecar_problem);
-  const HighlightDocument& document = *model->highlights;
-  const FrameRange range = parse_frames(args.value("--frames"), document.timeline);
-  TextureSizes texture_sizes(std::filesystem::absolute(sidecar).parent_path());
-  HighlightSolver solver(*model->surface, *model->curvature);
+  const Shot shot = open_shot(args);
+  const HighlightDocument& document = shot.document();
+  const FrameRange range = shot.range;
+  TextureSizes texture_sizes(std::filesystem::absolute(shot.sidecar).parent_path());
+  ShotSolver solver(*shot.model->surface, *shot.model->curvature);
 
   Json frames = Json::array();
   std::ostringstream csv;
   csv << kCsvHeader << '\n';
   for (int f = range.first; f <= range.last; ++f) {
     const HighlightDocument at = document_at_frame(document, f);
-    const std::vector<SolvedLayer>& solved = solver.solve(at, viewer_of(at.camera));
+    const std::vector<TrackedLayer>& tracked = solver.solve(document, f).layers;
     bool any_solo = false;
     for (const HighlightLayer& l : at.layers)
       any_solo = any_solo || (l.solo && l.visible);
     Json layers = Json::array();
     for (std::size_t i = 0; i < at.layers.size(); ++i) {
       const HighlightLayer& l = at.layers[i];
-      Sample s{f, &l, l.visible && (!any_solo || l.solo), solved[i].found, {}};
+      const SolvedLayer& solved = tracked[i].solved;
+      Sample s{f, &l, l.visible && (!any_solo || l.solo), solved.found, tracked[i].jumped, {}};
       if (s.found) {
         const auto [w, h] = texture_sizes(l.texture);
-        s.projector = fit_texture_aspect(solved[i].frame, w, h);
+        s.projector = fit_texture_aspect(solved.frame, w, h);
       }
       if (format == "json")
         layers.push_back(sample_json(s));
@@ -258,11 +285,70 @@ int run_export(const Tokens& tokens, std::ostream& out) {
 
 }  // namespace
 
+int run_stability(const Tokens& tokens, std::ostream& out) {
+  const Arguments args(tokens, {{"--json"}, {"--frames"}, 1, 1}, "keys stability");
+  const Shot shot = open_shot(args);
+  const HighlightDocument& document = shot.document();
+  ShotSolver solver(*shot.model->surface, *shot.model->curvature);
+  struct Worst {
+    int found = 0;
+    double degrees = 0, sizes = 0;
+    int degrees_at = 0, sizes_at = 0;
+    Json jumps = Json::array(), lost = Json::array();
+    std::optional<ProjectorFrame> previous;
+  };
+  std::vector<Worst> worst(document.layers.size());
+  for (int f = shot.range.first; f <= shot.range.last; ++f) {
+    const std::vector<TrackedLayer>& layers = solver.solve(document, f).layers;
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+      if (document.layers[i].method != HighlightMethod::ProjectedTexture) continue;
+      Worst& w = worst[i];
+      const SolvedLayer& s = layers[i].solved;
+      if (!s.found) {
+        w.lost.push_back(f);
+        continue;
+      }
+      ++w.found;
+      if (layers[i].jumped) w.jumps.push_back(f);
+      if (w.previous && !layers[i].jumped) {
+        const double degrees = rotation_degrees(*w.previous, s.frame);
+        const double sizes = glm::length(s.frame.center - w.previous->center)
+                             / double(std::max(w.previous->size.x, w.previous->size.y));
+        if (degrees > w.degrees) std::tie(w.degrees, w.degrees_at) = std::pair(degrees, f);
+        if (sizes > w.sizes) std::tie(w.sizes, w.sizes_at) = std::pair(sizes, f);
+      }
+      w.previous = s.frame;
+    }
+  }
+  Json layers = Json::array();
+  for (std::size_t i = 0; i < document.layers.size(); ++i) {
+    const HighlightLayer& l = document.layers[i];
+    Json j{{"id", l.id}, {"name", l.name}, {"method", to_string(l.method)}};
+    if (l.method == HighlightMethod::ProjectedTexture) {
+      const Worst& w = worst[i];
+      j["frames_found"] = w.found;
+      j["largest_rotation_degrees"] = w.degrees;
+      j["largest_rotation_at"] = w.degrees_at;
+      j["largest_translation_sizes"] = w.sizes;
+      j["largest_translation_at"] = w.sizes_at;
+      j["jumps"] = w.jumps;
+      j["lost"] = w.lost;
+    }
+    layers.push_back(std::move(j));
+  }
+  Json report;
+  report["frames"] = {shot.range.first, shot.range.last};
+  report["layers"] = std::move(layers);
+  print(out, report, args.flag("--json"));
+  return 0;
+}
+
 int run_keys(const Tokens& tokens, std::ostream& out) {
-  if (tokens.empty()) throw UsageError("keys", "expected a subcommand: export");
+  if (tokens.empty()) throw UsageError("keys", "expected a subcommand: export or stability");
   const Tokens rest(tokens.begin() + 1, tokens.end());
   if (tokens[0] == "export") return run_export(rest, out);
-  throw UsageError("keys", "unknown subcommand '" + tokens[0] + "' (known: export)");
+  if (tokens[0] == "stability") return run_stability(rest, out);
+  throw UsageError("keys", "unknown subcommand '" + tokens[0] + "' (known: export, stability)");
 }
 
 }  // namespace glint::cli

@@ -42,9 +42,14 @@ std::string usage(const std::string& command) {
            "  headless: xvfb-run -a glint render ...).\n";
   if (command == "keys")
     return "usage: glint keys export SIDECAR --format json|csv --out FILE [--frames A-B] [--json]\n"
-           "  The baked track: for every frame and layer the final projector (centre, right, up,\n"
-           "  look, size), texture, colour, intensity and visibility, and for halfway-vector\n"
-           "  layers the evaluated operator values. --frames: a part of the document's range.\n";
+           "       glint keys stability SIDECAR [--frames A-B] [--json]\n"
+           "  export: the baked track: for every frame and layer the final projector (centre,\n"
+           "  right, up, look, size), texture, colour, intensity and visibility, and for\n"
+           "  halfway-vector layers the evaluated operator values.\n"
+           "  stability: per layer, the largest frame-to-frame rotation (degrees) and translation\n"
+           "  (projector sizes) outside jumps, and the frames where the maximum jumped or was "
+           "lost.\n"
+           "  --frames: a part of the document's range.\n";
   return "usage: glint COMMAND [OPTIONS]\n"
          "commands:\n"
          "  info        mesh counts, defects and size\n"
@@ -52,7 +57,7 @@ std::string usage(const std::string& command) {
          "  curvature   principal curvatures per vertex\n"
          "  probe       maximal-intensity points and highlight projectors\n"
          "  render      toon rendering with stylised highlights, to PNG\n"
-         "  keys        export a highlight document's keys as a baked per-frame track\n"
+         "  keys        bake a highlight document's keys into a per-frame track; stability\n"
          "'glint COMMAND --help' describes one command; docs/cli.md has the details.\n";
 }
 

@@ -34,6 +34,7 @@ add_library(glint_core STATIC
   src/polygon_triangulation.cpp
   src/projector.cpp
   src/sha256.cpp
+  src/shot_solver.cpp
   src/sidecar.cpp
   src/silhouette_edges.cpp
   src/stl_parse.cpp

@@ -1,13 +1,13 @@
 // The time axis: evaluating a keyed document at a frame, and baking a whole shot (evaluation,
-// per-frame search and projector for every frame), as `glint keys export` does, without the
-// file. Figures in docs/performance.md.
+// tracked per-frame search and projector for every frame), as `glint keys export` does, without
+// the file. Figures in docs/performance.md.
 
 #include <cmath>
 
 #include <benchmark/benchmark.h>
 
 #include "glint/geometry/document_at_frame.hpp"
-#include "glint/geometry/highlight_solver.hpp"
+#include "glint/geometry/shot_solver.hpp"
 #include "glint/geometry/surface.hpp"
 
 #include "bench_models.hpp"

@@ -29,6 +29,7 @@ add_executable(glint_unit_tests
   test_sidecar.cpp
   test_sidecar_findings.cpp
   test_sidecar_keys.cpp
+  test_shot_solver.cpp
   test_surface_pick.cpp
   test_topology.cpp
 )

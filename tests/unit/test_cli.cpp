@@ -354,6 +354,26 @@ TEST(CliKeys, CsvHasOneRowPerFrameAndLayerAndFramesSelectARange) {
   EXPECT_EQ(rows[5].substr(0, 4), "5,2,");
 }
 
+// The sphere shot's H turns 4.5° per frame and the tracked star with it (the sphere is umbilic:
+// the frame is the previous one carried along); its centre moves 2 · 4.5° · π/180 ≈ 0.157 along
+// the surface plus the keyed slide of 0.1 size per frame, in some direction of the tangent plane.
+TEST(CliKeys, StabilityReportsTheLargestTurnAndSlide) {
+  if (!has_keys_command()) GTEST_SKIP() << "core-only build";
+  const KeyedSphereShot shot;
+  const CliRun r = run("keys stability '" + shot.sidecar.string() + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& star = j["layers"][0];
+  EXPECT_EQ(star["frames_found"], 11);
+  EXPECT_TRUE(star["jumps"].empty());
+  EXPECT_TRUE(star["lost"].empty());
+  EXPECT_NEAR(star["largest_rotation_degrees"].get<double>(), 4.5, 0.75);
+  const double size = 2 * 0.05 * shot.diagonal, arc = 2 * 4.5 * M_PI / 180;
+  EXPECT_GE(star["largest_translation_sizes"].get<double>(), (arc - 0.1 * size) / size);
+  EXPECT_LE(star["largest_translation_sizes"].get<double>(), (arc + 0.1 * size) / size * 1.05);
+  EXPECT_FALSE(j["layers"][1].contains("jumps")) << "halfway-vector layers have no projector";
+}
+
 TEST(CliKeys, BadRangesAndFilesAreRefused) {
   if (!has_keys_command()) GTEST_SKIP() << "core-only build";
   const KeyedSphereShot shot;
