@@ -478,30 +478,42 @@ std::string sidecar_to_json(const HighlightDocument& document) {
 namespace {
 
 // JSON leaves duplicate keys to the reader; nlohmann keeps the last. A sidecar with two values
-// for one key is ambiguous, so it is refused, with the key's pointer.
+// for one key is ambiguous, so it is refused. Found by a second, SAX pass over the (valid) text:
+// nlohmann's parse callback costs time quadratic in an array's length (each closed object scans
+// its parent), which a million keys turn into minutes.
 class DuplicateKeys {
  public:
-  bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start:
-        keys_.resize(std::size_t(depth) + 1);
-        keys_[std::size_t(depth)].clear();
-        break;
-      case Json::parse_event_t::key: {
-        const std::string& key = parsed.get_ref<const std::string&>();
-        auto& level = keys_[std::size_t(depth) - 1];
-        if (!level.insert(key).second && !duplicate_) duplicate_ = key;
-        break;
-      }
-      default:
-        break;
+  bool null() { return true; }
+  bool boolean(bool) { return true; }
+  bool number_integer(Json::number_integer_t) { return true; }
+  bool number_unsigned(Json::number_unsigned_t) { return true; }
+  bool number_float(Json::number_float_t, const Json::string_t&) { return true; }
+  bool string(Json::string_t&) { return true; }
+  bool binary(Json::binary_t&) { return true; }
+  bool start_object(std::size_t) {
+    objects_.emplace_back();
+    return true;
+  }
+  bool key(Json::string_t& key) {
+    if (!objects_.back().insert(key).second) {
+      duplicate_ = key;
+      return false;  // one is enough
     }
     return true;
+  }
+  bool end_object() {
+    objects_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) { return true; }
+  bool end_array() { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) {
+    return false;
   }
   const std::optional<std::string>& duplicate() const { return duplicate_; }
 
  private:
-  std::vector<std::set<std::string>> keys_;
+  std::vector<std::set<std::string>> objects_;
   std::optional<std::string> duplicate_;
 };
 
@@ -521,10 +533,9 @@ std::string line_and_column(const std::string& text, std::size_t byte) {
 }
 
 Json parse_json(const std::string& text, const std::string& name) {
-  DuplicateKeys duplicates;
   Json j;
   try {
-    j = Json::parse(text, std::ref(duplicates));
+    j = Json::parse(text);
   } catch (const Json::parse_error& e) {
     std::string why = e.what();
     const auto cut = why.find(": syntax error");
@@ -541,6 +552,8 @@ Json parse_json(const std::string& text, const std::string& name) {
     if (bracket != std::string::npos) why = why.substr(bracket + 2);
     throw InputError(name, "", "not readable JSON: " + why);
   }
+  DuplicateKeys duplicates;
+  Json::sax_parse(text, &duplicates);
   if (duplicates.duplicate())
     throw InputError(name, "",
                      "the key \"" + *duplicates.duplicate()
