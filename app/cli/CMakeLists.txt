@@ -13,7 +13,7 @@ add_executable(glint
 )
 target_link_libraries(glint PRIVATE glint::core nlohmann_json::nlohmann_json)
 if(TARGET glint_render)
-  target_sources(glint PRIVATE command_keys.cpp command_render.cpp)
+  target_sources(glint PRIVATE command_keys.cpp command_render.cpp command_render_shot.cpp shot.cpp)
   target_link_libraries(glint PRIVATE glint::render)
   target_compile_definitions(glint PRIVATE GLINT_WITH_RENDER=1)
   vtk_module_autoinit(TARGETS glint MODULES ${VTK_LIBRARIES})

@@ -30,63 +30,13 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
+#include "shot.hpp"
 
 namespace glint::cli {
 
 namespace {
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
-
-struct FrameRange {
-  int first, last;
-};
-
-// "A-B" or "N", inside the document's range.
-FrameRange parse_frames(const std::optional<std::string>& spec, const Timeline& timeline) {
-  if (!spec) return {timeline.first, timeline.last};
-  int a = 0, b = 0;
-  char dash = 0, extra = 0;
-  std::istringstream in(*spec);
-  FrameRange r{};
-  if ((in >> a) && !(in >> dash)) {
-    r = {a, a};
-  } else if (dash == '-' && (in >> b) && !(in >> extra)) {
-    r = {a, b};
-  } else {
-    throw UsageError("--frames", "expected A-B or N (whole frames), found '" + *spec + "'");
-  }
-  if (r.last < r.first) throw UsageError("--frames", "the range ends before it starts");
-  if (r.first < timeline.first || r.last > timeline.last)
-    throw UsageError("--frames", "frames " + *spec + " lie outside the document's range "
-                                     + std::to_string(timeline.first) + "-"
-                                     + std::to_string(timeline.last));
-  return r;
-}
-
-// Texture sizes, for the projector's aspect fit (the frame the renderer draws with).
-class TextureSizes {
- public:
-  explicit TextureSizes(std::filesystem::path folder) : folder_(std::move(folder)) {}
-  std::pair<int, int> operator()(const std::string& id) {
-    const auto known = sizes_.find(id);
-    if (known != sizes_.end()) return known->second;
-    std::pair<int, int> size{1, 1};
-    if (const std::optional<std::string> name = builtin_name(id)) {
-      if (!is_builtin_texture(*name))
-        throw InputError(id, "", "unknown built-in texture '" + *name + "'");
-      const Image image = make_builtin_texture(*name);
-      size = {image.width, image.height};
-    } else {
-      const Image image = read_highlight_texture(folder_ / id);
-      size = {image.width, image.height};
-    }
-    return sizes_[id] = size;
-  }
-
- private:
-  std::filesystem::path folder_;
-  std::map<std::string, std::pair<int, int>> sizes_;
-};
 
 // One layer on one frame, as the track reports it.
 struct Sample {
@@ -191,28 +141,6 @@ void csv_row(std::ostream& out, const Sample& s) {
   out << '\n';
 }
 
-// A highlight document with its model, and the frames asked for.
-struct Shot {
-  std::filesystem::path sidecar;
-  std::unique_ptr<LoadedModel> model;
-  FrameRange range{};
-  const HighlightDocument& document() const { return *model->highlights; }
-};
-
-Shot open_shot(const Arguments& args) {
-  Shot shot;
-  shot.sidecar = args.positional()[0];
-  if (!is_sidecar_file(shot.sidecar))
-    throw UsageError(shot.sidecar.string(), "expected a highlight document (*.glint.json)");
-  shot.model = open_model(shot.sidecar);
-  if (!shot.model->highlights)
-    throw InputError(shot.sidecar.string(), "",
-                     shot.model->sidecar_problem.empty() ? std::string("no highlight document")
-                                                         : shot.model->sidecar_problem);
-  shot.range = parse_frames(args.value("--frames"), shot.document().timeline);
-  return shot;
-}
-
 int run_export(const Tokens& tokens, std::ostream& out) {
   const Arguments args(tokens, {{"--json"}, {"--format", "--out", "--frames"}, 1, 1},
                        "keys export");
@@ -222,10 +150,10 @@ int run_export(const Tokens& tokens, std::ostream& out) {
   const std::optional<std::string> out_file = args.value("--out");
   if (!out_file) throw UsageError("--out", "the track's file is required");
   const auto start = std::chrono::steady_clock::now();
-  const Shot shot = open_shot(args);
+  const Shot shot = open_shot(args.positional()[0], args.value("--frames"));
   const HighlightDocument& document = shot.document();
   const FrameRange range = shot.range;
-  TextureSizes texture_sizes(std::filesystem::absolute(shot.sidecar).parent_path());
+  ShotTextures textures(shot.sidecar);
   ShotSolver solver(*shot.model->surface, *shot.model->curvature);
 
   Json frames = Json::array();
@@ -243,8 +171,8 @@ int run_export(const Tokens& tokens, std::ostream& out) {
       const SolvedLayer& solved = tracked[i].solved;
       Sample s{f, &l, l.visible && (!any_solo || l.solo), solved.found, tracked[i].jumped, {}};
       if (s.found) {
-        const auto [w, h] = texture_sizes(l.texture);
-        s.projector = fit_texture_aspect(solved.frame, w, h);
+        const Image& texture = textures.get(l.texture);
+        s.projector = fit_texture_aspect(solved.frame, texture.width, texture.height);
       }
       if (format == "json")
         layers.push_back(sample_json(s));
@@ -287,7 +215,7 @@ int run_export(const Tokens& tokens, std::ostream& out) {
 
 int run_stability(const Tokens& tokens, std::ostream& out) {
   const Arguments args(tokens, {{"--json"}, {"--frames"}, 1, 1}, "keys stability");
-  const Shot shot = open_shot(args);
+  const Shot shot = open_shot(args.positional()[0], args.value("--frames"));
   const HighlightDocument& document = shot.document();
   ShotSolver solver(*shot.model->surface, *shot.model->curvature);
   struct Worst {

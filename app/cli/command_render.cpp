@@ -109,6 +109,8 @@ ToonRamp load_ramp(const std::string& spec) {
 }  // namespace
 
 int run_render(const Tokens& tokens, std::ostream& out) {
+  for (const std::string& t : tokens)
+    if (t == "--sidecar" || t.rfind("--sidecar=", 0) == 0) return run_render_shot(tokens, out);
   const Arguments args(
       tokens,
       {{"--json", "--point-light"},

@@ -16,6 +16,7 @@ int run_curvature(const Tokens& tokens, std::ostream& out);
 int run_probe(const Tokens& tokens, std::ostream& out);
 #ifdef GLINT_WITH_RENDER
 int run_render(const Tokens& tokens, std::ostream& out);
+int run_render_shot(const Tokens& tokens, std::ostream& out);  // render --sidecar
 int run_keys(const Tokens& tokens, std::ostream& out);
 #endif
 

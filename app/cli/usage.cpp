@@ -39,7 +39,12 @@ std::string usage(const std::string& command) {
            "FILE.png] [--json]\n"
            "  Renders the toon-shaded character with stylised highlights to a PNG (needs an X "
            "display;\n"
-           "  headless: xvfb-run -a glint render ...).\n";
+           "  headless: xvfb-run -a glint render ...).\n"
+           "       glint render --sidecar SIDECAR [--frames A-B | --frame N] --out "
+           "DIR/frame_%04d.png\n"
+           "                    [--size W,H] [--json]\n"
+           "  Renders a highlight document's frames (keys evaluated, projectors tracked along the "
+           "shot).\n";
   if (command == "keys")
     return "usage: glint keys export SIDECAR --format json|csv --out FILE [--frames A-B] [--json]\n"
            "       glint keys stability SIDECAR [--frames A-B] [--json]\n"

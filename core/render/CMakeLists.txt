@@ -22,6 +22,7 @@ add_library(glint_render STATIC
   src/camera_navigation.cpp
   src/camera_setup.cpp
   src/display.cpp
+  src/document_layers.cpp
   src/highlight_textures.cpp
   src/image.cpp
   src/offscreen_window.cpp

@@ -374,6 +374,57 @@ TEST(CliKeys, StabilityReportsTheLargestTurnAndSlide) {
   EXPECT_FALSE(j["layers"][1].contains("jumps")) << "halfway-vector layers have no projector";
 }
 
+std::string file_bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Batch rendering: one PNG per frame, the same bytes on a rerun, and frame N the same picture
+// whether rendered in the batch or on its own (its tracking starts at the range's first frame
+// either way). The keyed slide moves the star: consecutive frames differ.
+TEST(CliRenderShot, FramesAreDeterministicAndIndependentOfHowTheyAreReached) {
+  if (!has_keys_command()) GTEST_SKIP() << "core-only build";
+  const KeyedSphereShot shot;
+  const std::string sidecar = "'" + shot.sidecar.string() + "'";
+  const std::string frames = (shot.dir / "frames" / "f_%03d.png").string();
+  CliRun r = run("render --sidecar " + sidecar + " --frames 2-4 --size 160,120 --out '" + frames
+                 + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["first_file"], (shot.dir / "frames" / "f_002.png").string());
+  EXPECT_NE(r.err.find("frame 4 (3 of 3)"), std::string::npos) << "progress: " << r.err;
+  std::vector<std::string> first;
+  for (int f = 2; f <= 4; ++f) {
+    const auto file = shot.dir / "frames" / ("f_00" + std::to_string(f) + ".png");
+    ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    first.push_back(file_bytes(file));
+  }
+  EXPECT_NE(first[0], first[1]);
+  r = run("render --sidecar " + sidecar + " --frames 2-4 --size 160,120 --out '" + frames + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (int f = 2; f <= 4; ++f)
+    EXPECT_EQ(file_bytes(shot.dir / "frames" / ("f_00" + std::to_string(f) + ".png")),
+              first[std::size_t(f - 2)])
+        << "rerun, frame " << f;
+  const auto alone = shot.dir / "alone.png";
+  r = run("render --sidecar " + sidecar + " --frame 3 --size 160,120 --out '" + alone.string()
+          + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(file_bytes(alone), first[1]);
+}
+
+TEST(CliRenderShot, BadPatternsAndRangesAreUsageErrors) {
+  if (!has_keys_command()) GTEST_SKIP() << "core-only build";
+  const KeyedSphereShot shot;
+  const std::string sidecar = "'" + shot.sidecar.string() + "'";
+  EXPECT_EQ(run("render --sidecar " + sidecar + " --frames 1-3 --out x.png").status, 2);
+  EXPECT_EQ(run("render --sidecar " + sidecar + " --out 'x_%s.png'").status, 2);
+  EXPECT_EQ(run("render --sidecar " + sidecar + " --out 'x_%d_%d.png'").status, 2);
+  EXPECT_EQ(run("render --sidecar " + sidecar + " --frame 12 --out x.png").status, 2);
+  EXPECT_EQ(run("render --sidecar " + sidecar + " --frame 2 --frames 1-2 --out x.png").status, 2);
+  EXPECT_FALSE(std::filesystem::exists("x.png"));
+}
+
 TEST(CliKeys, BadRangesAndFilesAreRefused) {
   if (!has_keys_command()) GTEST_SKIP() << "core-only build";
   const KeyedSphereShot shot;

@@ -5,6 +5,7 @@
 #include <vtkRenderer.h>
 
 #include "glint/geometry/builtin_id.hpp"
+#include "glint/render/document_layers.hpp"
 
 #include "document/studio_document.hpp"
 
@@ -95,40 +96,12 @@ void SceneController::prepare_frame() {
     stats_.faces = s.faces;
     stats_.solved = s.solved;
   }
-  bool any_solo = false;
-  for (const HighlightLayer& l : d.layers)
-    any_solo = any_solo || (l.solo && l.visible);
-  render_layers_.clear();
-  not_drawn_ = 0;
-  for (std::size_t i = 0; i < d.layers.size(); ++i) {
-    const HighlightLayer& l = d.layers[i];
-    if (!l.visible || (any_solo && !l.solo)) continue;
-    RenderLayer r;
-    r.method = l.method;
-    r.color = l.color;
-    r.intensity = l.intensity;
-    r.blend = l.blend;
-    if (l.method == HighlightMethod::ProjectedTexture) {
-      if (!solved_[i].found) continue;  // no maximum in the region for this light and view
-      r.texture = document_.textures().find(l.texture);
-      // The gizmo reads solved_: it shows the frame the texture is drawn with.
-      if (r.texture)
-        solved_[i].frame =
-            fit_texture_aspect(solved_[i].frame, r.texture->width, r.texture->height);
-      r.projector = solved_[i].frame;
-      r.texture_version = document_.textures().version(l.texture);
-    } else {
-      r.anjyo = l.anjyo;
-      r.threshold = l.threshold;
-      r.softness = l.softness;
-      r.region = &l.region;
-    }
-    if (int(render_layers_.size()) == kMaxRenderLayers) {
-      ++not_drawn_;
-      continue;
-    }
-    render_layers_.push_back(r);
-  }
+  TextureStore& textures = document_.textures();
+  DocumentLayers drawn = document_layers(d, solved_, [&](const std::string& id) {
+    return TextureRef{textures.find(id), textures.version(id)};
+  });
+  render_layers_ = std::move(drawn.layers);
+  not_drawn_ = drawn.not_drawn;
   renderer_->set_layers(render_layers_);
 }
 

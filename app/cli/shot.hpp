@@ -1,0 +1,48 @@
+#pragma once
+// A highlight document opened for frame-by-frame work (`glint keys`, `glint render --sidecar`):
+// the sidecar, its model and the frames asked for, and the textures its layers name, each read
+// once.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "glint/geometry/open_model.hpp"
+#include "glint/render/image.hpp"
+
+namespace glint::cli {
+
+struct FrameRange {
+  int first = 1, last = 1;
+  int count() const { return last - first + 1; }
+};
+
+// "A-B" or "N" (`option` names it in errors), inside the timeline; none: the whole range.
+FrameRange parse_frames(const std::optional<std::string>& spec, const Timeline& timeline,
+                        const std::string& option = "--frames");
+
+struct Shot {
+  std::filesystem::path sidecar;
+  std::unique_ptr<LoadedModel> model;
+  FrameRange range;
+  const HighlightDocument& document() const { return *model->highlights; }
+};
+
+// Throws UsageError for a file that is not a sidecar, InputError for one that cannot be used.
+Shot open_shot(const std::filesystem::path& sidecar, const std::optional<std::string>& frames,
+               const std::string& frames_option = "--frames");
+
+// builtin:NAME or a PNG relative to the sidecar's folder, read on first use.
+class ShotTextures {
+ public:
+  explicit ShotTextures(const std::filesystem::path& sidecar);
+  const Image& get(const std::string& id);
+
+ private:
+  std::filesystem::path folder_;
+  std::map<std::string, Image> images_;
+};
+
+}  // namespace glint::cli
