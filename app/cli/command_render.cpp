@@ -127,14 +127,7 @@ int run_render(const Tokens& tokens, std::ostream& out) {
                      "expected toon, projective, anjyo or compare, got '" + method + "'");
   const auto out_file = args.value("--out");
   if (!out_file) throw UsageError("--out", "is required (the PNG to write)");
-  int width = 960, height = 720;
-  if (const auto size = args.numbers("--size", 2)) {
-    if ((*size)[0] < 16 || (*size)[1] < 16 || (*size)[0] > 8192 || (*size)[1] > 8192
-        || (*size)[0] != std::floor((*size)[0]) || (*size)[1] != std::floor((*size)[1]))
-      throw UsageError("--size", "expected whole W,H between 16 and 8192");
-    width = int((*size)[0]);
-    height = int((*size)[1]);
-  }
+  const auto [width, height] = image_size_from(args);
   const std::string silhouettes = args.value("--silhouettes").value_or("on");
   if (silhouettes != "on" && silhouettes != "off")
     throw UsageError("--silhouettes", "expected on or off");

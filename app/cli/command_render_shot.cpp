@@ -26,6 +26,7 @@
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "shot.hpp"
+#include "view_options.hpp"
 
 namespace glint::cli {
 
@@ -82,14 +83,7 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
     throw UsageError("--frame", "give --frames A-B or --frame N, not both");
   const std::optional<std::string> pattern = args.value("--out");
   if (!pattern) throw UsageError("--out", "is required (e.g. shot/frame_%04d.png)");
-  int width = 960, height = 720;
-  if (const auto size = args.numbers("--size", 2)) {
-    if ((*size)[0] < 16 || (*size)[1] < 16 || (*size)[0] > 8192 || (*size)[1] > 8192
-        || (*size)[0] != std::floor((*size)[0]) || (*size)[1] != std::floor((*size)[1]))
-      throw UsageError("--size", "expected whole W,H between 16 and 8192");
-    width = int((*size)[0]);
-    height = int((*size)[1]);
-  }
+  const auto [width, height] = image_size_from(args);
   const bool one = args.value("--frame").has_value();
   const Shot shot = open_shot(*args.value("--sidecar"),
                               one ? args.value("--frame") : args.value("--frames"),

@@ -1,5 +1,7 @@
 #include "view_options.hpp"
 
+#include <cmath>
+
 #include <glm/geometric.hpp>
 
 namespace glint::cli {
@@ -50,6 +52,18 @@ ViewOptions view_options_from(const Arguments& args) {
 
 void resolve_projector_radius(ViewOptions& view, double bbox_diagonal) {
   view.projector.radius = view.projector_radius.value_or(kDefaultProjectorRadius * bbox_diagonal);
+}
+
+ImageSize image_size_from(const Arguments& args) {
+  ImageSize out;
+  if (const auto size = args.numbers("--size", 2)) {
+    if ((*size)[0] < 16 || (*size)[1] < 16 || (*size)[0] > 8192 || (*size)[1] > 8192
+        || (*size)[0] != std::floor((*size)[0]) || (*size)[1] != std::floor((*size)[1]))
+      throw UsageError("--size", "expected whole W,H between 16 and 8192");
+    out.width = int((*size)[0]);
+    out.height = int((*size)[1]);
+  }
+  return out;
 }
 
 }  // namespace glint::cli

@@ -23,6 +23,12 @@ struct ViewOptions {
 #endif
 };
 
+// --size W,H of a rendered image: whole numbers in 16–8192; 960×720 without it.
+struct ImageSize {
+  int width = 960, height = 720;
+};
+ImageSize image_size_from(const Arguments& args);
+
 // --light, --point-light, --view | --eye [--target], --sigma, --radius.
 ViewOptions view_options_from(const Arguments& args);
 
