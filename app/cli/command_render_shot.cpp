@@ -39,8 +39,9 @@ class FrameNames {
     const std::size_t at = pattern.find('%');
     if (at == std::string::npos) {
       if (range.count() != 1)
-        throw UsageError("--out", "several frames need a frame number in the name, e.g. "
-                                  "shot/frame_%04d.png");
+        throw UsageError("--out",
+                         "several frames need a frame number in the name, e.g. "
+                         "shot/frame_%04d.png");
       prefix_ = pattern;
       single_ = true;
       return;
@@ -49,8 +50,8 @@ class FrameNames {
     if (i < pattern.size() && pattern[i] == '0') ++i;
     if (i < pattern.size() && pattern[i] >= '1' && pattern[i] <= '9') width_ = pattern[i++] - '0';
     if (i >= pattern.size() || pattern[i] != 'd' || pattern.find('%', i) != std::string::npos)
-      throw UsageError("--out", "expected one frame number field, %d or %0Nd, in '" + pattern
-                                    + "'");
+      throw UsageError("--out",
+                       "expected one frame number field, %d or %0Nd, in '" + pattern + "'");
     prefix_ = pattern.substr(0, at);
     suffix_ = pattern.substr(i + 1);
   }
@@ -77,7 +78,8 @@ std::string clock_text(double seconds) {
 }  // namespace
 
 int run_render_shot(const Tokens& tokens, std::ostream& out) {
-  const Arguments args(tokens, {{"--json"}, {"--sidecar", "--frames", "--frame", "--out", "--size"}, 0, 0},
+  const Arguments args(tokens,
+                       {{"--json"}, {"--sidecar", "--frames", "--frame", "--out", "--size"}, 0, 0},
                        "render");
   if (args.value("--frames") && args.value("--frame"))
     throw UsageError("--frame", "give --frames A-B or --frame N, not both");
@@ -85,9 +87,9 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
   if (!pattern) throw UsageError("--out", "is required (e.g. shot/frame_%04d.png)");
   const auto [width, height] = image_size_from(args);
   const bool one = args.value("--frame").has_value();
-  const Shot shot = open_shot(*args.value("--sidecar"),
-                              one ? args.value("--frame") : args.value("--frames"),
-                              one ? "--frame" : "--frames");
+  const Shot shot =
+      open_shot(*args.value("--sidecar"), one ? args.value("--frame") : args.value("--frames"),
+                one ? "--frame" : "--frames");
   const FrameNames names(*pattern, shot.range);
   const HighlightDocument& document = shot.document();
 
@@ -97,7 +99,8 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
   for (const HighlightLayer& l : document.layers) {
     if (l.method != HighlightMethod::ProjectedTexture) continue;
     textures.get(l.texture);
-    for (const Key<std::string>& k : l.keys.texture) textures.get(k.value);
+    for (const Key<std::string>& k : l.keys.texture)
+      textures.get(k.value);
   }
   const std::filesystem::path first_file = names(shot.range.first);
   if (first_file.has_parent_path()) std::filesystem::create_directories(first_file.parent_path());
@@ -123,7 +126,8 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
   const auto show = [&](int f) {
     at = document_at_frame(document, f);
     std::vector<SolvedLayer> solved;
-    for (const TrackedLayer& t : solver.solve(document, f).layers) solved.push_back(t.solved);
+    for (const TrackedLayer& t : solver.solve(document, f).layers)
+      solved.push_back(t.solved);
     scene.set_light(at.light);
     apply_camera_state(scene.camera(), at.camera);
     scene.set_layers(document_layers(at, solved, lookup).layers);
@@ -175,9 +179,9 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
   j["frames"] = {shot.range.first, shot.range.last};
   j["size"] = {width, height};
   j["still_frame_ms"] = still_ms;
-  j["per_frame_ms"] = total_ms / done;       // evaluation, search, render and PNG
-  j["render_per_frame_ms"] = render_ms / done;  // the render alone
-  j["solve_per_frame_ms"] = solve_ms / done;    // evaluation, tracked search, layers
+  j["per_frame_ms"] = total_ms / done;             // evaluation, search, render and PNG
+  j["render_per_frame_ms"] = render_ms / done;     // the render alone
+  j["solve_per_frame_ms"] = solve_ms / done;       // evaluation, tracked search, layers
   j["write_wait_per_frame_ms"] = write_ms / done;  // waiting for the previous frame's PNG
   j["frames_per_second"] = done / (total_ms / 1000);
   print(out, j, args.flag("--json"));
