@@ -5,7 +5,8 @@ set(CMAKE_AUTOMOC ON)
 add_executable(glint_ui_tests test_studio.cpp studio_fixture.cpp)
 target_include_directories(glint_ui_tests PRIVATE .)
 target_link_libraries(glint_ui_tests PRIVATE glint::ui glint_test_support Qt6::Test)
-target_compile_definitions(glint_ui_tests PRIVATE GLINT_STUDIO="$<TARGET_FILE:glint-studio>")
+target_compile_definitions(glint_ui_tests PRIVATE GLINT_STUDIO="$<TARGET_FILE:glint-studio>"
+  GLINT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 add_dependencies(glint_ui_tests glint-studio)
 glint_target_defaults(glint_ui_tests)
 vtk_module_autoinit(TARGETS glint_ui_tests MODULES ${VTK_LIBRARIES})
@@ -13,6 +14,7 @@ vtk_module_autoinit(TARGETS glint_ui_tests MODULES ${VTK_LIBRARIES})
 # One CTest entry per test function.
 set(glint_ui_test_functions
   opensDemoWithOneLayerPlaced
+  keyedShotKeepsItsKeysThroughAnEditAndASave
   dragMovesHighlightOverSurfaceAndUndoRestores
   rotateWithRingAndModifierDrag
   scaleWithHandlesAndWheel

@@ -459,6 +459,38 @@ class StudioTest : public QObject {
     QCOMPARE(f.document().highlights().layers[0].region.kind, LayerRegion::Kind::Whole);
   }
 
+  // A keyed shot opened, edited and saved in Studio keeps its timeline, its layer ids and every
+  // key; a layer added gets the next free id, not a position.
+  void keyedShotKeepsItsKeysThroughAnEditAndASave() {
+    const std::filesystem::path folder = dir() / "keyed";
+    std::filesystem::create_directories(folder);
+    std::filesystem::copy_file(kBear, folder / "bear.off",
+                               std::filesystem::copy_options::overwrite_existing);
+    const std::filesystem::path sidecar = folder / "bear-turntable.glint.json";
+    std::filesystem::copy_file(std::filesystem::path(GLINT_EXAMPLES_DIR) / "bear-turntable.glint.json",
+                               sidecar, std::filesystem::copy_options::overwrite_existing);
+    const HighlightDocument original = load_sidecar(sidecar);
+    QVERIFY(original.animated());
+    {
+      StudioFixture f;
+      QVERIFY2(f.open(sidecar), qPrintable(f.error_text.value_or("")));
+      f.window().layers_panel()->add_layer();
+      f.document().edit_layer(0, "Tweak", [](HighlightLayer& l) { l.intensity = 0.7f; });
+      QVERIFY(f.window().save());
+    }
+    const HighlightDocument saved = load_sidecar(sidecar);
+    QCOMPARE(saved.timeline, original.timeline);
+    QVERIFY(saved.light_keys == original.light_keys);
+    QCOMPARE(saved.layers.size(), std::size_t(3));
+    for (std::size_t i = 0; i < 2; ++i) {
+      QCOMPARE(saved.layers[i].id, original.layers[i].id);
+      QVERIFY(saved.layers[i].keys == original.layers[i].keys);
+    }
+    QCOMPARE(saved.layers[0].intensity, 0.7f);
+    QCOMPARE(saved.layers[2].id, std::uint32_t(3));
+    QVERIFY(saved.layers[2].keys.empty());
+  }
+
   void saveQuitReopenFindsEverything() {
     const std::filesystem::path folder = dir() / "roundtrip";
     std::filesystem::create_directories(folder);
