@@ -241,7 +241,12 @@ TEST(Cli, HelpDescribesEveryCommand) {
 // the keyed offset slides the star by translate_u · size_u along its right axis, and the
 // projector's size is the cap 2r of the default radius r = 5 % of the bounding-box diagonal.
 struct KeyedSphereShot {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "glint-cli-keys";
+  // One folder per test: CTest runs the tests of this file in parallel processes.
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path()
+      / ("glint-cli-keys-"
+         + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-"
+         + std::to_string(::getpid()));
   std::filesystem::path sidecar = dir / "sphere.off.glint.json";
   glm::dvec3 centre{100, -50, 20};
   double radius = 2;
