@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <future>
+#include <optional>
 #include <ostream>
 #include <unistd.h>
 
@@ -78,9 +79,10 @@ std::string clock_text(double seconds) {
 }  // namespace
 
 int run_render_shot(const Tokens& tokens, std::ostream& out) {
-  const Arguments args(tokens,
-                       {{"--json"}, {"--sidecar", "--frames", "--frame", "--out", "--size"}, 0, 0},
-                       "render");
+  const Arguments args(
+      tokens,
+      {{"--json"}, {"--sidecar", "--frames", "--frame", "--out", "--mask-out", "--size"}, 0, 0},
+      "render");
   if (args.value("--frames") && args.value("--frame"))
     throw UsageError("--frame", "give --frames A-B or --frame N, not both");
   const std::optional<std::string> pattern = args.value("--out");
@@ -91,6 +93,10 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
       open_shot(*args.value("--sidecar"), one ? args.value("--frame") : args.value("--frames"),
                 one ? "--frame" : "--frames");
   const FrameNames names(*pattern, shot.range);
+  const std::optional<std::string> mask_pattern = args.value("--mask-out");
+  const std::optional<FrameNames> mask_names =
+      mask_pattern ? std::optional<FrameNames>(FrameNames(*mask_pattern, shot.range))
+                   : std::nullopt;
   const HighlightDocument& document = shot.document();
 
   // Every texture the shot can show is read before any window opens: a bad one is an error now,
@@ -104,6 +110,10 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
   }
   const std::filesystem::path first_file = names(shot.range.first);
   if (first_file.has_parent_path()) std::filesystem::create_directories(first_file.parent_path());
+  if (mask_names) {
+    const std::filesystem::path first_mask = (*mask_names)(shot.range.first);
+    if (first_mask.has_parent_path()) std::filesystem::create_directories(first_mask.parent_path());
+  }
 
   const Surface& surface = *shot.model->surface;
   OffscreenWindow window(width, height, "glint render --sidecar ...");
@@ -159,8 +169,18 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
     t = std::chrono::steady_clock::now();
     if (writing.valid()) writing.get();  // rethrows a failed write
     write_ms += ms_since(t);
+    std::optional<Image> mask;
+    if (mask_names) {
+      scene.set_mask_mode(true);
+      mask = window.render();
+      scene.set_mask_mode(false);
+    }
     writing = std::async(std::launch::async,
-                         [image = std::move(image), file = names(f)] { write_png(image, file); });
+                         [image = std::move(image), file = names(f), mask = std::move(mask),
+                          mask_file = mask_names ? (*mask_names)(f) : ""] {
+                           write_png(image, file);
+                           if (mask) write_png(*mask, mask_file);
+                         });
     ++done;
     const double seconds = ms_since(start) / 1000;
     const double fps = done / std::max(seconds, 1e-9);

@@ -9,10 +9,14 @@ glint_target_defaults(glint_render_test_support)
 
 add_executable(glint_render_tests test_baselines.cpp test_cli_render.cpp test_highlights_on_gpu.cpp
                                   test_units_and_placement.cpp test_camera_clipping.cpp
-                                  test_silhouette_width.cpp test_anjyo_on_shapes.cpp)
+                                  test_silhouette_width.cpp test_anjyo_on_shapes.cpp
+                                  test_engine_snippet.cpp)
 target_link_libraries(glint_render_tests PRIVATE glint_render_test_support GTest::gtest_main
                                                  nlohmann_json::nlohmann_json)
-target_compile_definitions(glint_render_tests PRIVATE GLINT_CLI="$<TARGET_FILE:glint>")
+target_compile_definitions(glint_render_tests PRIVATE GLINT_CLI="$<TARGET_FILE:glint>"
+  GLINT_ENGINE_SNIPPET="${PROJECT_SOURCE_DIR}/resources/shaders/engine_projected_highlight.glsl"
+  GLINT_ENGINE_GUIDE="${PROJECT_SOURCE_DIR}/docs/engine-snippet.md"
+  GLINT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 add_dependencies(glint_render_tests glint)
 glint_target_defaults(glint_render_tests)
 vtk_module_autoinit(TARGETS glint_render_tests MODULES ${VTK_LIBRARIES})

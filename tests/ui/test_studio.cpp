@@ -467,8 +467,9 @@ class StudioTest : public QObject {
     std::filesystem::copy_file(kBear, folder / "bear.off",
                                std::filesystem::copy_options::overwrite_existing);
     const std::filesystem::path sidecar = folder / "bear-turntable.glint.json";
-    std::filesystem::copy_file(std::filesystem::path(GLINT_EXAMPLES_DIR) / "bear-turntable.glint.json",
-                               sidecar, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::copy_file(
+        std::filesystem::path(GLINT_EXAMPLES_DIR) / "bear-turntable.glint.json", sidecar,
+        std::filesystem::copy_options::overwrite_existing);
     const HighlightDocument original = load_sidecar(sidecar);
     QVERIFY(original.animated());
     {

@@ -23,10 +23,12 @@ struct CliRun {
   std::string out, err;
 };
 
-CliRun run(const std::string& arguments) {
+// `env`: variables for the command, e.g. for one that opens a window.
+CliRun run(const std::string& arguments, const std::string& env = "") {
   const auto err_file =
       std::filesystem::temp_directory_path() / ("glint-cli-" + std::to_string(::getpid()) + ".err");
-  const std::string command = std::string(GLINT_CLI) + " " + arguments + " 2>" + err_file.string();
+  const std::string command =
+      env + " " + std::string(GLINT_CLI) + " " + arguments + " 2>" + err_file.string();
   CliRun r;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -379,6 +381,12 @@ TEST(CliKeys, StabilityReportsTheLargestTurnAndSlide) {
   EXPECT_FALSE(j["layers"][1].contains("jumps")) << "halfway-vector layers have no projector";
 }
 
+// Rendering opens a window: VTK and Mesa keep process-lifetime allocations that LeakSanitizer
+// cannot tell from Glint's (as in tests/render), so leak checking is off for those commands.
+CliRun run_window(const std::string& arguments) {
+  return run(arguments, "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:halt_on_error=1");
+}
+
 std::string file_bytes(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
@@ -392,8 +400,8 @@ TEST(CliRenderShot, FramesAreDeterministicAndIndependentOfHowTheyAreReached) {
   const KeyedSphereShot shot;
   const std::string sidecar = "'" + shot.sidecar.string() + "'";
   const std::string frames = (shot.dir / "frames" / "f_%03d.png").string();
-  CliRun r = run("render --sidecar " + sidecar + " --frames 2-4 --size 160,120 --out '" + frames
-                 + "' --json");
+  CliRun r = run_window("render --sidecar " + sidecar + " --frames 2-4 --size 160,120 --out '"
+                        + frames + "' --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["first_file"], (shot.dir / "frames" / "f_002.png").string());
@@ -405,15 +413,16 @@ TEST(CliRenderShot, FramesAreDeterministicAndIndependentOfHowTheyAreReached) {
     first.push_back(file_bytes(file));
   }
   EXPECT_NE(first[0], first[1]);
-  r = run("render --sidecar " + sidecar + " --frames 2-4 --size 160,120 --out '" + frames + "'");
+  r = run_window("render --sidecar " + sidecar + " --frames 2-4 --size 160,120 --out '" + frames
+                 + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   for (int f = 2; f <= 4; ++f)
     EXPECT_EQ(file_bytes(shot.dir / "frames" / ("f_00" + std::to_string(f) + ".png")),
               first[std::size_t(f - 2)])
         << "rerun, frame " << f;
   const auto alone = shot.dir / "alone.png";
-  r = run("render --sidecar " + sidecar + " --frame 3 --size 160,120 --out '" + alone.string()
-          + "'");
+  r = run_window("render --sidecar " + sidecar + " --frame 3 --size 160,120 --out '"
+                 + alone.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(file_bytes(alone), first[1]);
 }
@@ -422,11 +431,12 @@ TEST(CliRenderShot, BadPatternsAndRangesAreUsageErrors) {
   if (!has_keys_command()) GTEST_SKIP() << "core-only build";
   const KeyedSphereShot shot;
   const std::string sidecar = "'" + shot.sidecar.string() + "'";
-  EXPECT_EQ(run("render --sidecar " + sidecar + " --frames 1-3 --out x.png").status, 2);
-  EXPECT_EQ(run("render --sidecar " + sidecar + " --out 'x_%s.png'").status, 2);
-  EXPECT_EQ(run("render --sidecar " + sidecar + " --out 'x_%d_%d.png'").status, 2);
-  EXPECT_EQ(run("render --sidecar " + sidecar + " --frame 12 --out x.png").status, 2);
-  EXPECT_EQ(run("render --sidecar " + sidecar + " --frame 2 --frames 1-2 --out x.png").status, 2);
+  EXPECT_EQ(run_window("render --sidecar " + sidecar + " --frames 1-3 --out x.png").status, 2);
+  EXPECT_EQ(run_window("render --sidecar " + sidecar + " --out 'x_%s.png'").status, 2);
+  EXPECT_EQ(run_window("render --sidecar " + sidecar + " --out 'x_%d_%d.png'").status, 2);
+  EXPECT_EQ(run_window("render --sidecar " + sidecar + " --frame 12 --out x.png").status, 2);
+  EXPECT_EQ(
+      run_window("render --sidecar " + sidecar + " --frame 2 --frames 1-2 --out x.png").status, 2);
   EXPECT_FALSE(std::filesystem::exists("x.png"));
 }
 
