@@ -283,7 +283,10 @@ struct KeyedSphereShot {
     d.layers = {star, band};
     glint::save_sidecar(d, sidecar);
   }
-  ~KeyedSphereShot() { std::filesystem::remove_all(dir); }
+  ~KeyedSphereShot() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
 
   glm::dvec3 maximum(int frame) const {
     const double half = (22.5 - 4.5 * (frame - 1)) * M_PI / 180;
