@@ -27,10 +27,6 @@ std::span<const LayerChannelInfo> layer_channels();
 const LayerChannelInfo& channel_info(LayerChannel channel);
 std::optional<LayerChannel> parse_layer_channel(std::string_view name);
 
-inline float layer_value(const HighlightLayer& layer, LayerChannel channel) {
-  return channel_info(channel).field(const_cast<HighlightLayer&>(layer));
-}
-
 // Conversions between the document's camera and the orbit its keys hold.
 Orbit orbit_of(const CameraState& camera);
 void apply_orbit(const Orbit& orbit, CameraState& camera);
