@@ -6,6 +6,9 @@
 
 namespace glint {
 
+namespace {
+
+// The keyed channels of one layer at a frame, written into `layer`.
 void evaluate_layer(const HighlightLayer& keyed, double frame, HighlightLayer& layer) {
   const LayerKeys& keys = keyed.keys;
   for (const LayerChannelInfo& c : layer_channels()) {
@@ -20,6 +23,8 @@ void evaluate_layer(const HighlightLayer& keyed, double frame, HighlightLayer& l
   layer.visible = evaluate_stepped(keys.visible, frame, keyed.visible);
   if (!keys.texture.empty()) layer.texture = evaluate_stepped(keys.texture, frame, keyed.texture);
 }
+
+}  // namespace
 
 HighlightDocument document_at_frame(const HighlightDocument& document, double frame) {
   HighlightDocument out = document;

@@ -77,10 +77,8 @@ double rotation_degrees(const ProjectorFrame& a, const ProjectorFrame& b) {
   return std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) * 180 / std::numbers::pi;
 }
 
-ProjectorFrame tracked_frame(const ProjectorFrame& frame, const ProjectorFrame& previous,
-                             int& quarter_turns) {
-  quarter_turns = closest_quarter_turn(frame, previous);
-  ProjectorFrame out = quarter_turned(frame, quarter_turns);
+ProjectorFrame tracked_frame(const ProjectorFrame& frame, const ProjectorFrame& previous) {
+  ProjectorFrame out = quarter_turned(frame, closest_quarter_turn(frame, previous));
   // The previous axes on this tangent plane.
   glm::vec3 right = carried(previous.right, previous.look, out.look);
   right = glm::normalize(right - glm::dot(right, out.look) * out.look);
@@ -123,7 +121,7 @@ TrackedFrame ShotSolver::step(const HighlightDocument& document, int frame,
       continue;
     }
     if (!p) continue;
-    t.solved.automatic = tracked_frame(t.solved.automatic, p->automatic, t.quarter_turns);
+    t.solved.automatic = tracked_frame(t.solved.automatic, p->automatic);
     t.solved.frame = apply_offsets(t.solved.automatic, at.layers[i].offsets);
     const glm::vec2 size = p->automatic.size;
     const double moved = glm::length(t.solved.maximum.position - p->maximum.position);

@@ -8,7 +8,4 @@ namespace glint {
 
 HighlightDocument document_at_frame(const HighlightDocument& document, double frame);
 
-// The keyed channels of one layer at a frame, written into `layer` (its keys are left alone).
-void evaluate_layer(const HighlightLayer& keyed, double frame, HighlightLayer& layer);
-
 }  // namespace glint

@@ -27,9 +27,8 @@
 namespace glint {
 
 struct TrackedLayer {
-  SolvedLayer solved;     // automatic and final frames as tracked
-  int quarter_turns = 0;  // of the automatic frame against the solver's own, 0–3
-  bool jumped = false;    // the maximum moved to another place since the last frame it was found
+  SolvedLayer solved;   // automatic and final frames as tracked
+  bool jumped = false;  // the maximum moved to another place since the last frame it was found
   // Not found on this frame: what it showed the last time it was, which the next frame follows.
   std::optional<SolvedLayer> last_found;
 };
@@ -49,10 +48,8 @@ int closest_quarter_turn(const ProjectorFrame& frame, const ProjectorFrame& prev
 // matrix [right up look]ᵀ[right' up' look']), what `glint keys stability` reports.
 double rotation_degrees(const ProjectorFrame& a, const ProjectorFrame& b);
 
-// The automatic frame `frame` as tracked from `previous` (the rules above); `quarter_turns`
-// receives the turn applied to the curvature's axes.
-ProjectorFrame tracked_frame(const ProjectorFrame& frame, const ProjectorFrame& previous,
-                             int& quarter_turns);
+// The automatic frame `frame` as tracked from `previous` (the rules above).
+ProjectorFrame tracked_frame(const ProjectorFrame& frame, const ProjectorFrame& previous);
 
 class ShotSolver {
  public:
