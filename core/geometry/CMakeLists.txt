@@ -13,6 +13,7 @@ add_library(glint_core STATIC
   src/document_at_frame.cpp
   src/document_channels.cpp
   src/document_check.cpp
+  src/document_keys.cpp
   src/error.cpp
   src/face_clusters.cpp
   src/file_set.cpp

@@ -13,6 +13,7 @@ add_executable(glint_unit_tests
   test_curvature.cpp
   test_curvature_fidelity.cpp
   test_document_at_frame.cpp
+  test_document_keys.cpp
   test_every_model.cpp
   test_file_set.cpp
   test_halfway.cpp

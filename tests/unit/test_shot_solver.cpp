@@ -173,10 +173,23 @@ TEST(ShotSolver, AFrameIsTheSameWhicheverWayItIsReached) {
   EXPECT_EQ(at_jump.solved.maximum.face, at_play.solved.maximum.face);
   EXPECT_EQ(at_jump.solved.frame.right, at_play.solved.frame.right);
   // Scrubbing back reads the cache; a changed document starts again.
-  EXPECT_EQ(played.solve(d, 20).frame, 20);
+  const TrackedFrame at20 = played.solve(d, 20);
+  EXPECT_EQ(at20.frame, 20);
   EXPECT_EQ(played.cached_frames(), 50u);
+  // Offsets move the projector off its automatic frame but never change what it tracks: the
+  // cache stays and the frame moves by the offsets.
+  HighlightDocument moved = d;
+  moved.layers[0].offsets.translate_u = 0.2f;
+  const SolvedLayer offset = played.solve(moved, 20).layers[0].solved;
+  EXPECT_EQ(played.cached_frames(), 50u);
+  ASSERT_TRUE(offset.found);
+  EXPECT_EQ(offset.automatic.right, at20.layers[0].solved.automatic.right);
+  const ProjectorFrame expected = apply_offsets(offset.automatic, moved.layers[0].offsets);
+  EXPECT_EQ(offset.frame.center, expected.center);
+  EXPECT_GT(glm::length(offset.frame.center - at20.layers[0].solved.frame.center), 0.0);
+  // Anything else starts again.
   HighlightDocument edited = d;
-  edited.layers[0].offsets.translate_u = 0.2f;
+  edited.sigma = 0.8;
   played.solve(edited, 5);
   EXPECT_EQ(played.cached_frames(), 5u);
 }

@@ -68,6 +68,11 @@ std::optional<LayerChannel> parse_layer_channel(std::string_view name) {
   return std::nullopt;
 }
 
+float channel_value(const HighlightLayer& layer, LayerChannel channel) {
+  // The table's accessors serve reads and writes alike; this one only reads.
+  return channel_info(channel).field(const_cast<HighlightLayer&>(layer));
+}
+
 Orbit orbit_of(const CameraState& camera) {
   return {glm::dvec3(camera.position), glm::dvec3(camera.focal_point), glm::dvec3(camera.view_up),
           camera.parallel_scale, camera.view_angle};

@@ -130,9 +130,28 @@ TrackedFrame ShotSolver::step(const HighlightDocument& document, int frame,
   return out;
 }
 
+namespace {
+
+// What tracking depends on: the document without the artist's offsets (they move the projector
+// off its automatic frame but never change which maximum a layer follows), so that dragging a
+// keyed highlight keeps the solved frames.
+HighlightDocument tracking_key(const HighlightDocument& document) {
+  HighlightDocument key = document;
+  for (HighlightLayer& l : key.layers) {
+    l.offsets = {};
+    for (LayerChannel c : {LayerChannel::TranslateU, LayerChannel::TranslateV,
+                           LayerChannel::Rotation, LayerChannel::ScaleU, LayerChannel::ScaleV})
+      l.keys[c].clear();
+  }
+  return key;
+}
+
+}  // namespace
+
 const TrackedFrame& ShotSolver::solve(const HighlightDocument& document, int frame) {
-  if (!(document == document_)) {
-    document_ = document;
+  HighlightDocument key = tracking_key(document);
+  if (!(key == document_)) {
+    document_ = std::move(key);
     frames_.clear();
   }
   const Timeline& t = document_.timeline;
@@ -144,7 +163,14 @@ const TrackedFrame& ShotSolver::solve(const HighlightDocument& document, int fra
     TrackedFrame next = step(document_, f, previous);
     frames_.push_back(std::move(next));
   }
-  return frames_[index];
+  // The offsets of this frame on the tracked automatic frames.
+  result_ = frames_[index];
+  const HighlightDocument at = document_at_frame(document, frame);
+  for (std::size_t i = 0; i < result_.layers.size(); ++i) {
+    SolvedLayer& s = result_.layers[i].solved;
+    if (s.found) s.frame = apply_offsets(s.automatic, at.layers[i].offsets);
+  }
+  return result_;
 }
 
 }  // namespace glint

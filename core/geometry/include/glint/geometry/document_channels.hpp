@@ -26,6 +26,8 @@ struct LayerChannelInfo {
 std::span<const LayerChannelInfo> layer_channels();
 const LayerChannelInfo& channel_info(LayerChannel channel);
 std::optional<LayerChannel> parse_layer_channel(std::string_view name);
+// A layer's value of a channel, in the layer's units (radians for angles).
+float channel_value(const HighlightLayer& layer, LayerChannel channel);
 
 // Conversions between the document's camera and the orbit its keys hold.
 Orbit orbit_of(const CameraState& camera);

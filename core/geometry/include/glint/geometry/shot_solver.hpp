@@ -16,7 +16,7 @@
 // - a maximum more than half a projector size away from the previous frame's (the nearest one
 //   disappeared) is reported as a jump, never hidden.
 //
-// Frames are cached until the document changes, so frame N is the same picture whether one
+// Frames are cached until the document changes (other than in its offsets), so frame N is the same picture whether one
 // plays, scrubs or jumps there, in Studio or in the CLI.
 
 #include <optional>
@@ -64,8 +64,9 @@ class ShotSolver {
   TrackedFrame step(const HighlightDocument& document, int frame, const TrackedFrame* previous);
 
   HighlightSolver solver_;
-  HighlightDocument document_;  // what the cache holds frames of
+  HighlightDocument document_;  // what the cache holds frames of (tracking_key of the document)
   std::vector<TrackedFrame> frames_;
+  TrackedFrame result_;  // the frame asked for, with its offsets
 };
 
 }  // namespace glint
