@@ -8,6 +8,7 @@ add_library(glint_ui STATIC
   commands/document_commands.cpp
   compare/compare_view.cpp
   compare/coverage.cpp
+  document/autosave.cpp
   document/mesh_loader.cpp
   document/scene_controller.cpp
   document/studio_document.cpp
@@ -22,6 +23,10 @@ add_library(glint_ui STATIC
   panels/texture_library_panel.cpp
   panels/widgets.cpp
   theme.cpp
+  timeline/curve_view.cpp
+  timeline/dope_sheet.cpp
+  timeline/key_context.cpp
+  timeline/timeline_panel.cpp
   viewport/light_gizmo.cpp
   viewport/projector_gizmo.cpp
   viewport/region_overlay.cpp

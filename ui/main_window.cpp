@@ -6,16 +6,19 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QCursor>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -25,6 +28,7 @@
 
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/sidecar.hpp"
+#include "glint/render/image.hpp"
 
 #include "compare/compare_view.hpp"
 #include "painter/texture_painter.hpp"
@@ -32,6 +36,9 @@
 #include "panels/properties_panel.hpp"
 #include "panels/scene_panel.hpp"
 #include "panels/texture_library_panel.hpp"
+#include "timeline/dope_sheet.hpp"
+#include "timeline/key_context.hpp"
+#include "timeline/timeline_panel.hpp"
 
 namespace glint::ui {
 
@@ -108,6 +115,11 @@ MainWindow::MainWindow() {
 
   build_docks();
   build_actions();
+  autosave_ = std::make_unique<Autosave>(
+      document_, [this] { return camera_state(viewport_->camera()); }, this);
+  connect(autosave_.get(), &Autosave::failed, this, [this](const QString& m) {
+    statusBar()->showMessage(tr("Autosave failed: %1").arg(m), 8000);
+  });
 
   connect(&loader_, &MeshLoader::progress, this, [this](const QString& stage, double fraction) {
     progress_->show();
@@ -123,6 +135,7 @@ MainWindow::MainWindow() {
   connect(&loader_, &MeshLoader::cancelled, this, [this] {
     progress_->hide();
     cancel_->hide();
+    restoring_.reset();
     statusBar()->showMessage(tr("Opening cancelled"), 4000);
   });
   connect(cancel_, &QToolButton::clicked, &loader_, &MeshLoader::cancel);
@@ -181,6 +194,90 @@ void MainWindow::build_docks() {
   properties->raise();
   resizeDocks({layers, properties}, {260, 340}, Qt::Horizontal);
   resizeDocks({layers, library}, {260, 420}, Qt::Vertical);
+  timeline_ = new TimelinePanel(document_, this);
+  QDockWidget* timeline = dock(tr("Timeline"), "TimelineDock", timeline_, Qt::BottomDockWidgetArea);
+  resizeDocks({timeline}, {170}, Qt::Vertical);
+  connect(timeline_, &TimelinePanel::status_message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 4000); });
+  connect(timeline_, &TimelinePanel::playback_rate, this, [this](double target, double shown) {
+    fps_label_->setText(tr("playing %1 fps · shown %2 fps").arg(target).arg(shown, 0, 'f', 1));
+  });
+  connect(viewport_, &VtkViewport::frame_rendered, timeline_, &TimelinePanel::frame_drawn);
+  connect(&document_, &StudioDocument::frame_changed, this, &MainWindow::frame_changed);
+}
+
+bool MainWindow::offer_recovery() {
+  const std::vector<RecoveryRecord> found = orphaned_recoveries();
+  if (found.empty()) return false;
+  const RecoveryRecord& r = found.front();
+  if (error_sink_) return false;  // unattended: never block on a question
+  QMessageBox box(QMessageBox::Warning, tr("Restore autosaved work?"),
+                  tr("Glint Studio did not close properly. Unsaved work on %1 was autosaved %2.")
+                      .arg(QString::fromStdString(r.sidecar.filename().string()),
+                           QLocale().toString(r.saved.toLocalTime(), QLocale::ShortFormat)),
+                  QMessageBox::NoButton, this);
+  box.setInformativeText(
+      tr("Restore opens it with the changes; Discard deletes the autosaved "
+         "copy; Later keeps it for File ▸ Recover Autosaved Work."));
+  QPushButton* restore = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
+  QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+  box.addButton(tr("Later"), QMessageBox::RejectRole);
+  box.setDefaultButton(restore);
+  box.exec();
+  if (box.clickedButton() == discard) {
+    remove_recovery(r.folder);
+    return false;
+  }
+  if (box.clickedButton() != restore) return false;
+  return restore_recovery(r);
+}
+
+bool MainWindow::restore_recovery(const RecoveryRecord& record) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(record.model, ec)) {
+    show_error(tr("Cannot restore autosaved work"),
+               tr("%1\n\nThe model it was made on is gone; the autosaved copy is kept in %2.")
+                   .arg(QString::fromStdString(record.model.string()),
+                        QString::fromStdString(record.folder.string())));
+    return false;
+  }
+  if (!confirm_discard()) return false;
+  restoring_ = record;
+  open(record.model, record.sidecar);
+  return true;
+}
+
+void MainWindow::frame_changed() {
+  // A keyed camera moves the view with the frame; otherwise the view stays the artist's.
+  if (document_.highlights().camera_keys.empty()) return;
+  apply_camera_state(viewport_->camera(), document_.shown().camera);
+  viewport_->camera_moved();
+}
+
+std::vector<ChannelId> MainWindow::insert_key() {
+  std::vector<ChannelId> channels = channels_to_key(
+      document_, QApplication::widgetAt(QCursor::pos()), QApplication::focusWidget(), central_);
+  if (channels.empty()) return channels;
+  document_.insert_keys(tr("Insert Key"), channels);
+  statusBar()->showMessage(
+      tr("Keyed %1 on frame %2")
+          .arg(channels.size() == 1
+                   ? QString::fromStdString(channel_label(document_.highlights(), channels[0]))
+                   : tr("%n channel(s)", nullptr, int(channels.size())))
+          .arg(document_.frame()),
+      4000);
+  return channels;
+}
+
+std::vector<ChannelId> MainWindow::delete_key() {
+  std::vector<ChannelId> channels = channels_to_key(
+      document_, QApplication::widgetAt(QCursor::pos()), QApplication::focusWidget(), central_);
+  if (!document_.remove_keys_on_frame(tr("Delete Key"), channels)) {
+    statusBar()->showMessage(tr("No key on frame %1 to delete").arg(document_.frame()), 4000);
+    return {};
+  }
+  statusBar()->showMessage(tr("Deleted keys on frame %1").arg(document_.frame()), 4000);
+  return channels;
 }
 
 void MainWindow::build_actions() {
@@ -196,6 +293,11 @@ void MainWindow::build_actions() {
                                                    tr("Glint documents (*.glint.json)"));
     if (f.isEmpty()) return;
     save_as(std::filesystem::path((is_sidecar_name(f) ? f : f + ".glint.json").toStdString()));
+  });
+  file->addAction(tr("Recover Autosaved &Work…"), this, [this] {
+    if (!offer_recovery())
+      statusBar()->showMessage(tr("No autosaved work left by a Studio that closed unexpectedly"),
+                               4000);
   });
   file->addSeparator();
   file->addAction(tr("&Import Texture…"), this, [this] { library_->import_dialog(); });
@@ -285,6 +387,21 @@ void MainWindow::build_actions() {
       d->show();
     }
   });
+
+  QMenu* time = menuBar()->addMenu(tr("T&imeline"));
+  for (QAction* a : timeline_->transport_actions())
+    time->addAction(a);
+  time->addSeparator();
+  time->addAction(tr("&Insert Key"), QKeySequence(Qt::Key_I), this, [this] { insert_key(); })
+      ->setToolTip(tr("Key the field under the cursor, or over the view the layer's placement"));
+  time->addAction(tr("&Delete Key"), QKeySequence(Qt::ALT | Qt::Key_I), this,
+                  [this] { delete_key(); });
+  time->addAction(tr("Key &Light"), QKeySequence(Qt::SHIFT | Qt::Key_L), this,
+                  [this] { document_.insert_keys(tr("Key Light"), {ChannelId::light()}); });
+  time->addAction(tr("Key &Camera"), QKeySequence(Qt::SHIFT | Qt::Key_K), this,
+                  [this] { document_.insert_camera_key(camera_state(viewport_->camera())); });
+  time->addSeparator();
+  time->addAction(timeline_->auto_key_action());
 
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   auto* group = new QActionGroup(this);
@@ -464,6 +581,7 @@ void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {
   cancel_->hide();
   auto model = std::make_unique<LoadedModel>(std::move(*loaded));
   const bool from_sidecar = model->highlights.has_value();
+  std::optional<CameraState> from_sidecar_camera;
   HighlightDocument highlights = from_sidecar ? *model->highlights : starter_document();
   const QString problem = QString::fromStdString(model->sidecar_problem);
   QStringList warnings = [&] {
@@ -481,6 +599,26 @@ void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {
                               .arg(model->curvature_ms, 0, 'f', 0);
   document_.adopt(std::move(model), std::move(highlights));
   model_label_->setText(summary);
+  if (restoring_) {
+    // The autosaved work over the document on disk, one undo step away from it.
+    const RecoveryRecord r = std::move(*restoring_);
+    restoring_.reset();
+    for (const RecoveryRecord::Texture& t : r.textures) {
+      try {
+        document_.textures().put(t.id, read_png(t.file), true);
+      } catch (const std::exception& e) {
+        warnings << tr("autosaved texture %1: %2")
+                        .arg(QString::fromStdString(t.id), QString::fromUtf8(e.what()));
+      }
+    }
+    HighlightDocument recovered = r.document;
+    recovered.model_file = document_.highlights().model_file;
+    recovered.model_sha256 = document_.highlights().model_sha256;
+    document_.edit_keys(tr("Restore Autosaved Work"),
+                        [&](HighlightDocument& d) { d = std::move(recovered); });
+    remove_recovery(r.folder);
+    from_sidecar_camera = r.document.camera;
+  }
   // A texture that cannot be drawn (an unknown built-in, a missing or broken PNG) is named; its
   // layer draws nothing until another texture is chosen, the rest of the document draws.
   for (const HighlightLayer& l : document_.highlights().layers)
@@ -488,8 +626,11 @@ void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {
       warnings << tr("layer \"%1\": %2; it draws nothing until another texture is chosen")
                       .arg(QString::fromStdString(l.name),
                            QString::fromStdString(document_.textures().error(l.texture)));
-  if (from_sidecar) {
-    apply_camera_state(viewport_->camera(), document_.highlights().camera);
+  if (from_sidecar_camera) {
+    apply_camera_state(viewport_->camera(), *from_sidecar_camera);
+    viewport_->camera_moved();
+  } else if (from_sidecar) {
+    apply_camera_state(viewport_->camera(), document_.shown().camera);
     viewport_->camera_moved();
   } else {
     viewport_->standard_view(StandardView::Front);
@@ -514,6 +655,7 @@ void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {
 }
 
 void MainWindow::load_failed(const QString& file, const QString& reason) {
+  restoring_.reset();
   progress_->hide();
   cancel_->hide();
   statusBar()->showMessage(tr("Could not open %1").arg(file), 6000);
@@ -597,7 +739,7 @@ void MainWindow::update_title() {
 
 void MainWindow::update_unlit_layers() {
   if (!document_.has_model()) return;
-  const auto& layers = document_.highlights().layers;
+  const auto& layers = document_.shown().layers;
   std::vector<bool> unlit(layers.size(), false);
   QString first;
   for (std::size_t i = 0; i < layers.size(); ++i) {
@@ -625,16 +767,21 @@ void MainWindow::update_stats(double frame_ms) {
   recent_frames_.push_back(now);
   while (!recent_frames_.empty() && recent_frames_.front() < now - 1000)
     recent_frames_.pop_front();
-  if (recent_frames_.size() >= 5)
+  if (timeline_->playing()) {
+    // Playback reports its own rate (the document's, and what was really shown).
+  } else if (recent_frames_.size() >= 5)
     fps_label_->setText(
         tr("%1 fps · render %2 ms").arg(recent_frames_.size()).arg(frame_ms, 0, 'f', 1));
   else
     fps_label_->setText(tr("render %1 ms").arg(frame_ms, 0, 'f', 1));
   const double fraction = s.faces ? 100.0 * double(s.solved) / double(s.faces) : 0;
-  stage_label_->setText(tr("search %1 ms%2 · solved %3 %")
+  // A keyed shot is tracked frame by frame (its searches are inside the tracking).
+  const QString solved = s.faces ? tr(" · solved %1 %").arg(fraction, 0, 'f', 3)
+                                 : tr(" · tracked to frame %1").arg(document_.frame());
+  stage_label_->setText(tr("search %1 ms%2%3")
                             .arg(s.search_ms, 0, 'f', 2)
                             .arg(s.searched ? QString() : tr(" (cached)"))
-                            .arg(fraction, 0, 'f', 3));
+                            .arg(solved));
   stage_label_->setToolTip(
       tr("Maximal-intensity search (reruns only when the light, camera or regions change) and the "
          "share of faces that reached the solve"));
@@ -650,6 +797,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     return;
   }
   save_settings();
+  autosave_->discard();  // a clean exit leaves nothing to recover
   event->accept();
 }
 
@@ -693,7 +841,12 @@ void MainWindow::show_controls() {
          "texture on the model: P<br>"
          "Brush size: [ and ] or Ctrl+wheel · Texture painter: Ctrl+P<br><br>"
          "<b>Layers</b><br>Add: Shift+A · Remove: Delete · Solo: S · Compare methods: C · "
-         "Outlines: O · Gizmos: H"));
+         "Outlines: O · Gizmos: H<br><br>"
+         "<b>Timeline</b><br>Play/pause: Space · Frame: ←/→ · Key: ↓/↑ · Start/end: Home/End<br>"
+         "Insert key: I (over a field: that field; over the view: the layer's placement) · "
+         "Delete key: Alt+I · Key light: Shift+L · Key camera: Shift+K<br>"
+         "Dope sheet: click or box-select keys, drag to move, Delete, Ctrl+C/Ctrl+V, right "
+         "click for interpolation"));
 }
 
 void MainWindow::show_about() {

@@ -11,6 +11,7 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 
+#include "document/autosave.hpp"
 #include "document/mesh_loader.hpp"
 #include "document/studio_document.hpp"
 #include "painter/brush.hpp"
@@ -31,6 +32,7 @@ class PropertiesPanel;
 class ScenePanel;
 class TextureLibraryPanel;
 class TexturePainter;
+class TimelinePanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -55,6 +57,18 @@ class MainWindow : public QMainWindow {
   PropertiesPanel* properties_panel() const { return properties_; }
   TexturePainter* painter() const { return painter_; }
   TextureLibraryPanel* texture_library() const { return library_; }
+  TimelinePanel* timeline() const { return timeline_; }
+  // Insert Key (I): keys what the cursor is over (key_context.hpp); Alt+I removes those keys on
+  // the current frame. Returns the channels keyed or unkeyed.
+  std::vector<ChannelId> insert_key();
+  std::vector<ChannelId> delete_key();
+  Autosave& autosave() { return *autosave_; }
+  // After a crash: asks whether to restore the newest recovery record a Studio that no longer
+  // runs left behind (autosave.hpp). True when a restore was started.
+  bool offer_recovery();
+  // Opens the record's model and puts the autosaved document and textures in place, as one undo
+  // step over the document on disk; the record then belongs to this Studio.
+  bool restore_recovery(const RecoveryRecord& record);
   QProgressBar* progress_bar() const { return progress_; }
   // "N problems" in the status bar while the open document has any; the tooltip lists them.
   QLabel* problems_label() const { return problems_label_; }
@@ -96,6 +110,7 @@ class MainWindow : public QMainWindow {
   void update_stats(double frame_ms);
   void update_unlit_layers();
   void show_controls();
+  void frame_changed();
   void show_about();
 
   StudioDocument document_;
@@ -109,6 +124,9 @@ class MainWindow : public QMainWindow {
   ScenePanel* scene_ = nullptr;
   TextureLibraryPanel* library_ = nullptr;
   TexturePainter* painter_ = nullptr;
+  TimelinePanel* timeline_ = nullptr;
+  std::unique_ptr<Autosave> autosave_;
+  std::optional<RecoveryRecord> restoring_;
   QDockWidget* painter_dock_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QMenu* panels_menu_ = nullptr;

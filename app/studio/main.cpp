@@ -108,10 +108,13 @@ int main(int argc, char** argv) {
   std::optional<std::filesystem::path> sidecar_file;
   if (parser.isSet(sidecar))
     sidecar_file = std::filesystem::path(parser.value(sidecar).toStdString());
-  if (!files.isEmpty())
+  // After a crash the autosaved work comes first (the artist may also say later).
+  if (!unattended && window.offer_recovery()) {
+  } else if (!files.isEmpty()) {
     window.open(std::filesystem::path(files.first().toStdString()), sidecar_file);
-  else
+  } else {
     window.open_demo();
+  }
 
   // The first frame with the character in it.
   bool reported = false;

@@ -15,6 +15,9 @@ vtk_module_autoinit(TARGETS glint_ui_tests MODULES ${VTK_LIBRARIES})
 set(glint_ui_test_functions
   opensDemoWithOneLayerPlaced
   keyedShotKeepsItsKeysThroughAnEditAndASave
+  timelineKeysAnOffsetAndScrubsBetweenTheKeys
+  keyedFieldShowsItsStateAndInsertKeyKeysIt
+  autosaveRestoresAfterAKilledProcess
   dragMovesHighlightOverSurfaceAndUndoRestores
   rotateWithRingAndModifierDrag
   scaleWithHandlesAndWheel

@@ -9,12 +9,15 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QProgressBar>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStackedWidget>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -26,11 +29,13 @@
 #include <QVBoxLayout>
 #include <glm/geometric.hpp>
 
+#include "glint/geometry/document_keys.hpp"
 #include "glint/geometry/mesh_io.hpp"
 #include "glint/geometry/sidecar.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "compare/compare_view.hpp"
+#include "document/autosave.hpp"
 #include "painter/texture_canvas.hpp"
 #include "painter/texture_painter.hpp"
 #include "panels/layers_panel.hpp"
@@ -40,6 +45,8 @@
 #include "shapes.hpp"
 #include "studio_fixture.hpp"
 #include "theme.hpp"
+#include "timeline/dope_sheet.hpp"
+#include "timeline/timeline_panel.hpp"
 
 using namespace glint;
 using namespace glint::test;
@@ -461,6 +468,223 @@ class StudioTest : public QObject {
 
   // A keyed shot opened, edited and saved in Studio keeps its timeline, its layer ids and every
   // key; a layer added gets the next free id, not a position.
+  void timelineKeysAnOffsetAndScrubsBetweenTheKeys() {
+    StudioFixture f;
+    QVERIFY(f.open(kBear));
+    f.mark_layer(0);
+    ui::StudioDocument& doc = f.document();
+    ui::TimelinePanel& timeline = *f.window().timeline();
+    ui::DopeSheet& sheet = *timeline.dope_sheet();
+    QCOMPARE(doc.frame(), 1);
+    const Blob at1 = green_blob(f.grab());
+    QVERIFY(at1.pixels > 50);
+    // Frame 1: I over the viewport keys the layer's placement.
+    QCursor::setPos(f.viewport().mapToGlobal(f.viewport().rect().center()));
+    const std::uint32_t id = doc.shown().layers[0].id;
+    const ChannelId u = ChannelId::of_layer(id, LayerChannel::TranslateU);
+    const ChannelId v = ChannelId::of_layer(id, LayerChannel::TranslateV);
+    const std::vector<ChannelId> keyed = f.window().insert_key();
+    QVERIFY(std::find(keyed.begin(), keyed.end(), u) != keyed.end());
+    QVERIFY(std::find(keyed.begin(), keyed.end(), v) != keyed.end());
+    // Frame 24 by a click on the ruler; with auto-key on, dragging the highlight keys the move.
+    QTest::mouseClick(&sheet, Qt::LeftButton, {}, QPoint(int(std::lround(sheet.x_of(24))), 8));
+    QCOMPARE(doc.frame(), 24);
+    timeline.auto_key_action()->setChecked(true);
+    f.grab();
+    const QPointF c = qt(f.viewport().projector_gizmo()->center);
+    drag(&f.viewport(), c, c + QPointF(70, 25));
+    QCOMPARE(key_frames(doc.highlights(), u), (std::vector<int>{1, 24}));
+    QCOMPARE(key_frames(doc.highlights(), v), (std::vector<int>{1, 24}));
+    const ProjectorOffsets o24 = doc.shown().layers[0].offsets;
+    QVERIFY(std::abs(o24.translate_u) + std::abs(o24.translate_v) > 0.2);
+    const Blob at24 = green_blob(f.grab());
+    QVERIFY(distance(at24.centroid, at1.centroid) > 40);
+    // Frame 12: two smooth keys are flat at both ends, so the offset is the key's value times
+    // 3t² − 2t³ with t = 11/23, and the highlight lies that far along its way (a few pixels off
+    // a straight line: it moves over the curved belly).
+    QTest::mouseClick(&sheet, Qt::LeftButton, {}, QPoint(int(std::lround(sheet.x_of(12))), 8));
+    QCOMPARE(doc.frame(), 12);
+    const double t = 11.0 / 23.0, s = t * t * (3 - 2 * t);
+    const ProjectorOffsets o12 = doc.shown().layers[0].offsets;
+    QVERIFY(std::abs(o12.translate_u - o24.translate_u * s) < 1e-5);
+    QVERIFY(std::abs(o12.translate_v - o24.translate_v * s) < 1e-5);
+    const Blob at12 = green_blob(f.grab());
+    const QPointF predicted = at1.centroid + (at24.centroid - at1.centroid) * s;
+    QVERIFY2(distance(at12.centroid, predicted) < 4,
+             qPrintable(QString("frame 12 at (%1, %2), predicted (%3, %4)")
+                            .arg(at12.centroid.x())
+                            .arg(at12.centroid.y())
+                            .arg(predicted.x())
+                            .arg(predicted.y())));
+    // Back on frame 1 by the keyboard's Home: the first picture again.
+    timeline.transport_actions()[5]->trigger();
+    QCOMPARE(doc.frame(), 1);
+    QVERIFY(distance(green_blob(f.grab()).centroid, at1.centroid) < 0.5);
+    // The drag's keys were one undo step.
+    doc.undo_stack()->undo();
+    QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{1});
+    doc.undo_stack()->undo();
+    QVERIFY(!doc.highlights().animated());
+  }
+
+  void keyedFieldShowsItsStateAndInsertKeyKeysIt() {
+    StudioFixture f;
+    QVERIFY(f.open(kBear));
+    ui::StudioDocument& doc = f.document();
+    const std::uint32_t id = doc.shown().layers[0].id;
+    const ChannelId u = ChannelId::of_layer(id, LayerChannel::TranslateU);
+    doc.insert_keys("Key", {u});
+    doc.set_frame(10);
+    ui::SliderField* field = f.window().properties_panel()->field("translate_u");
+    QVERIFY(field->spin_box()->styleSheet().contains("#5c9a4e"));  // animated
+    // Without auto-key, an edit of a keyed channel is a change since the key: shown, orange,
+    // the keys untouched.
+    const HighlightDocument keyed = doc.highlights();
+    field->spin_box()->setValue(0.4);
+    QCOMPARE(doc.highlights(), keyed);
+    QCOMPARE(doc.shown().layers[0].offsets.translate_u, 0.4f);
+    QVERIFY(doc.changed_since_key(u));
+    QVERIFY(field->spin_box()->styleSheet().contains("#d9822b"));
+    // I over the field keys it there (yellow); undo takes the key away again.
+    QCursor::setPos(field->slider()->mapToGlobal(field->slider()->rect().center()));
+    QCOMPARE(f.window().insert_key(), std::vector<ChannelId>{u});
+    QCOMPARE(key_frames(doc.highlights(), u), (std::vector<int>{1, 10}));
+    QVERIFY(!doc.changed_since_key(u));
+    QVERIFY(field->spin_box()->styleSheet().contains("#c9b33a"));
+    doc.undo_stack()->undo();
+    QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{1});
+    QCOMPARE(doc.shown().layers[0].offsets.translate_u, 0.f);
+    // A change since the key lasts until the frame changes.
+    field->spin_box()->setValue(0.3);
+    QVERIFY(doc.changed_since_key(u));
+    doc.set_frame(11);
+    QVERIFY(!doc.changed_since_key(u));
+    QCOMPARE(doc.shown().layers[0].offsets.translate_u, 0.f);
+    QCOMPARE(doc.undo_stack()->index(), 1);  // changes since the key are not undo steps
+    // The dope sheet moves, copies and deletes keys, each one undo step.
+    ui::DopeSheet& sheet = *f.window().timeline()->dope_sheet();
+    sheet.set_selection({{u, 1}});
+    const int y = sheet.row_top(2) + ui::DopeSheet::kRowHeight / 2;  // the layer's row
+    drag(&sheet, QPointF(sheet.x_of(1), y), QPointF(sheet.x_of(30), y));
+    QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{30});
+    sheet.copy_selected();
+    doc.set_frame(40);
+    sheet.paste();
+    QCOMPARE(key_frames(doc.highlights(), u), (std::vector<int>{30, 40}));
+    sheet.set_selected_interpolation(Interpolation::Constant);
+    QCOMPARE(key_interpolation(doc.highlights(), {u, 40}), Interpolation::Constant);
+    sheet.delete_selected();
+    QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{30});
+    doc.undo_stack()->undo();
+    doc.undo_stack()->undo();
+    doc.undo_stack()->undo();
+    QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{30});
+    doc.undo_stack()->undo();
+    QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{1});
+  }
+
+  // Run in a child process by autosaveRestoresAfterAKilledProcess: edits, waits for the autosave,
+  // then waits to be killed.
+  void autosaveChildEditsAndWaits() {
+    const QByteArray model = qgetenv("GLINT_TEST_AUTOSAVE_MODEL");
+    if (model.isEmpty()) QSKIP("run by autosaveRestoresAfterAKilledProcess");
+    StudioFixture f;
+    QVERIFY(f.open(std::filesystem::path(model.toStdString())));
+    f.document().edit_layer(0, "Tweak", [](HighlightLayer& l) {
+      l.name = "Recovered";
+      l.offsets.translate_u = 0.37f;
+    });
+    f.window().layers_panel()->add_layer();
+    f.window().painter()->new_texture(64);
+    f.window().painter()->fill();
+    const std::filesystem::path record =
+        ui::recovery_root() / std::to_string(QCoreApplication::applicationPid()) / "record.json";
+    QTRY_VERIFY_WITH_TIMEOUT(std::filesystem::exists(record), 20000);
+    // Everything above is in the record once the texture is: the fill came last.
+    const auto textures_saved = [&] {
+      try {
+        return ui::read_recovery(record.parent_path()).textures.size();
+      } catch (const std::exception& e) {
+        std::printf("unreadable record: %s\n", e.what());
+        return std::size_t(0);
+      }
+    };
+    QTRY_COMPARE_WITH_TIMEOUT(textures_saved(), std::size_t(1), 40000);
+    std::printf("autosaved\n");
+    std::fflush(stdout);
+    QTest::qWait(600000);  // until killed
+  }
+
+  void autosaveRestoresAfterAKilledProcess() {
+    const std::filesystem::path folder = dir() / "autosave";
+    std::filesystem::create_directories(folder);
+    const std::filesystem::path model = folder / "bear.off";
+    std::filesystem::copy_file(kBear, model, std::filesystem::copy_options::overwrite_existing);
+    const std::filesystem::path recovery = dir() / "recovery";
+    qputenv("GLINT_RECOVERY_DIR", QByteArray::fromStdString(recovery.string()));
+    QProcess child;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("GLINT_TEST_AUTOSAVE_MODEL", QString::fromStdString(model.string()));
+    env.insert("GLINT_RECOVERY_DIR", QString::fromStdString(recovery.string()));
+    child.setProcessEnvironment(env);
+    child.setProcessChannelMode(QProcess::SeparateChannels);
+    // The child's own home folder is made below its working folder; killed, it cannot remove it.
+    child.setWorkingDirectory(QString::fromStdString(dir().string()));
+    child.start(QCoreApplication::applicationFilePath(), {"autosaveChildEditsAndWaits"});
+    QVERIFY(child.waitForStarted(20000));
+    QByteArray out;
+    QElapsedTimer clock;
+    clock.start();
+    while (!out.contains("autosaved") && clock.elapsed() < 120000
+           && child.state() != QProcess::NotRunning) {
+      child.waitForReadyRead(1000);
+      out += child.readAllStandardOutput();
+    }
+    QVERIFY2(out.contains("autosaved"), out.constData());
+    child.kill();  // SIGKILL: no clean exit, no chance to tidy up
+    QVERIFY(child.waitForFinished(20000));
+
+    const std::vector<ui::RecoveryRecord> found = ui::orphaned_recoveries();
+    QCOMPARE(found.size(), std::size_t(1));
+    QCOMPARE(found[0].model, model);
+    QCOMPARE(found[0].sidecar, sidecar_path_for(model));
+    {
+      StudioFixture f;
+      QSignalSpy ready(&f.window(), &ui::MainWindow::document_ready);
+      QVERIFY(f.window().restore_recovery(found[0]));
+      QVERIFY(ready.wait(60000));
+      const HighlightDocument& d = f.document().highlights();
+      QCOMPARE(d.layers.size(), std::size_t(2));
+      QCOMPARE(d.layers[0].name, std::string("Recovered"));
+      QCOMPARE(d.layers[0].offsets.translate_u, 0.37f);
+      QVERIFY(f.document().textures().unsaved(d.layers[1].texture));
+      const Image* painted = f.document().textures().find(d.layers[1].texture);
+      QVERIFY(painted && painted->width == 64);
+      QVERIFY(f.document().modified());
+      QCOMPARE(f.document().sidecar_path(), sidecar_path_for(model));
+      QVERIFY(!std::filesystem::exists(found[0].folder));  // taken over by this Studio
+      QVERIFY(ui::orphaned_recoveries().empty());
+      // Undo shows the document on disk (here: none yet, the starter layer); redo brings it back.
+      f.document().undo_stack()->undo();
+      QCOMPARE(f.document().highlights().layers.size(), std::size_t(1));
+      f.document().undo_stack()->redo();
+      QCOMPARE(f.document().highlights().layers[0].name, std::string("Recovered"));
+      // This Studio autosaves it again; saving removes its record.
+      QVERIFY(f.window().autosave().save_now());
+      QVERIFY(std::filesystem::exists(f.window().autosave().folder() / "record.json"));
+      QVERIFY(f.window().save());
+      QVERIFY(!std::filesystem::exists(f.window().autosave().folder()));
+      QVERIFY(load_sidecar(sidecar_path_for(model)).layers[0].name == "Recovered");
+      // Another edit, then a clean exit: nothing left to recover.
+      f.document().edit_layer(0, "Tweak", [](HighlightLayer& l) { l.intensity = 0.5f; });
+      QVERIFY(f.window().autosave().save_now());
+      QVERIFY(std::filesystem::exists(f.window().autosave().folder()));
+      f.window().autosave().discard();
+    }
+    QVERIFY(ui::orphaned_recoveries().empty());
+    qunsetenv("GLINT_RECOVERY_DIR");
+  }
+
   void keyedShotKeepsItsKeysThroughAnEditAndASave() {
     const std::filesystem::path folder = dir() / "keyed";
     std::filesystem::create_directories(folder);

@@ -1,10 +1,12 @@
 #include "document/scene_controller.hpp"
 
+#include <chrono>
 #include <stdexcept>
 
 #include <vtkRenderer.h>
 
 #include "glint/geometry/builtin_id.hpp"
+#include "glint/render/camera_navigation.hpp"
 #include "glint/render/document_layers.hpp"
 
 #include "document/studio_document.hpp"
@@ -23,8 +25,10 @@ SceneController::~SceneController() = default;
 
 void SceneController::model_replaced() {
   solver_.reset();
+  shot_.reset();
   renderer_->set_surface(document_.surface(), document_.curvature());
   solver_ = std::make_unique<HighlightSolver>(document_.surface(), document_.curvature());
+  shot_ = std::make_unique<ShotSolver>(document_.surface(), document_.curvature());
   ramp_.clear();
   document_changed();
 }
@@ -46,7 +50,7 @@ void SceneController::set_silhouettes(const SilhouetteStyle& style) {
 void SceneController::document_changed() {
   refresh_filtered();
   if (!document_.has_model()) return;
-  const HighlightDocument& d = document_.highlights();
+  const HighlightDocument& d = document_.shown();
   renderer_->set_light(d.light);
   renderer_->set_base_color(d.base_color);
   if (d.ramp != ramp_) {
@@ -65,7 +69,7 @@ void SceneController::refresh_filtered() {
     filtered_ = {};
     return;
   }
-  filtered_ = document_.highlights();
+  filtered_ = document_.shown();
   const int index = *filter_.only_layer;
   if (index < 0 || index >= int(filtered_.layers.size())) {
     filtered_.layers.clear();
@@ -84,17 +88,45 @@ const SolvedLayer* SceneController::solved_layer(int index) const {
   return &solved_[std::size_t(index)];
 }
 
+void SceneController::solve_tracked() {
+  // The shot as the CLI renders it, tracked from its first frame, seen from this view's camera
+  // unless the camera is keyed; the offsets shown (changes since the key included) on top.
+  HighlightDocument shot = document_.highlights();
+  if (shot.camera_keys.empty()) shot.camera = camera_state(renderer_->camera());
+  const TrackedFrame& tracked = shot_->solve(shot, document_.frame());
+  const HighlightDocument& shown = document_.shown();
+  solved_.resize(tracked.layers.size());
+  for (std::size_t i = 0; i < solved_.size(); ++i) {
+    solved_[i] = tracked.layers[i].solved;
+    if (solved_[i].found && i < shown.layers.size())
+      solved_[i].frame = apply_offsets(solved_[i].automatic, shown.layers[i].offsets);
+  }
+  stats_.searched = shot_->frames_solved() != solved_before_;
+  solved_before_ = shot_->frames_solved();
+}
+
 void SceneController::prepare_frame() {
   if (!solver_) return;
   // Built when the document or the filter changes, never per frame.
-  const HighlightDocument& d = filter_.only_layer ? filtered_ : document_.highlights();
-  solved_ = solver_->solve(d, renderer_->viewer());
-  const SolveStats& s = solver_->stats();
-  stats_.searched = s.searched;
-  if (s.searched) {
-    stats_.search_ms = s.search_ms;
-    stats_.faces = s.faces;
-    stats_.solved = s.solved;
+  const HighlightDocument& d = filter_.only_layer ? filtered_ : document_.shown();
+  if (!filter_.only_layer && document_.highlights().animated()) {
+    const auto start = std::chrono::steady_clock::now();
+    solve_tracked();
+    if (stats_.searched) {
+      stats_.search_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      stats_.faces = stats_.solved = 0;
+    }
+  } else {
+    solved_ = solver_->solve(d, renderer_->viewer());
+    const SolveStats& s = solver_->stats();
+    stats_.searched = s.searched;
+    if (s.searched) {
+      stats_.search_ms = s.search_ms;
+      stats_.faces = s.faces;
+      stats_.solved = s.solved;
+    }
   }
   TextureStore& textures = document_.textures();
   DocumentLayers drawn = document_layers(d, solved_, [&](const std::string& id) {

@@ -2,7 +2,8 @@
 // Draws a StudioDocument: owns the toon renderer of one view and the highlight solver, and turns
 // the document into renderer state. Document edits set uniforms only; the per-frame work (the
 // maximal-intensity search, which reruns only when light, viewer or regions changed) happens in
-// prepare_frame(), called by the viewport just before VTK renders.
+// prepare_frame(), called by the viewport just before VTK renders. A keyed document is drawn at
+// the current frame as tracked from its first frame (shot_solver.hpp), as the CLI renders it.
 
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <QObject>
 
 #include "glint/geometry/highlight_solver.hpp"
+#include "glint/geometry/shot_solver.hpp"
 #include "glint/render/toon_renderer.hpp"
 
 namespace glint::ui {
@@ -60,10 +62,13 @@ class SceneController : public QObject {
   void model_replaced();
   void document_changed();
   void refresh_filtered();
+  void solve_tracked();
 
   StudioDocument& document_;
   std::unique_ptr<ToonRenderer> renderer_;
-  std::unique_ptr<HighlightSolver> solver_;
+  std::unique_ptr<HighlightSolver> solver_;  // a still document
+  std::unique_ptr<ShotSolver> shot_;         // a keyed one, tracked along its timeline
+  std::size_t solved_before_ = 0;
   ViewFilter filter_;
   HighlightDocument filtered_;  // what a filtered view draws: the document with one layer
   std::vector<SolvedLayer> solved_;

@@ -1,7 +1,9 @@
 #include "document/studio_document.hpp"
 
+#include <algorithm>
 #include <system_error>
 
+#include "glint/geometry/document_at_frame.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/file_set.hpp"
 #include "glint/geometry/sidecar.hpp"
@@ -30,6 +32,8 @@ void StudioDocument::adopt(std::unique_ptr<LoadedModel> model, HighlightDocument
   sidecar_ = model->sidecar;
   model_ = std::move(model);
   highlights_ = std::move(highlights);
+  unkeyed_.clear();
+  refresh_shown();
   textures_.clear();
   textures_.set_base_dir(sidecar_.parent_path());
   current_layer_ = highlights_.layers.empty() ? -1 : 0;
@@ -49,19 +53,102 @@ void StudioDocument::set_current_layer(int index) {
 }
 
 const HighlightLayer* StudioDocument::layer(int index) const {
-  if (index < 0 || index >= int(highlights_.layers.size())) return nullptr;
-  return &highlights_.layers[std::size_t(index)];
+  if (index < 0 || index >= int(shown_document_.layers.size())) return nullptr;
+  return &shown_document_.layers[std::size_t(index)];
+}
+
+void StudioDocument::refresh_shown() {
+  shown_document_ = document_at_frame(highlights_, frame());
+  for (const ChannelId& c : unkeyed_)
+    copy_value(unkeyed_values_, shown_document_, c);
+}
+
+void StudioDocument::set_frame(int frame) {
+  const Timeline& t = highlights_.timeline;
+  frame = std::clamp(frame, t.first, t.last);
+  if (frame == t.current && unkeyed_.empty()) return;
+  highlights_.timeline.current = frame;
+  unkeyed_.clear();
+  refresh_shown();
+  Q_EMIT frame_changed(frame);
+  Q_EMIT changed();
+}
+
+void StudioDocument::set_auto_key(bool on) {
+  auto_key_ = on;
+}
+
+bool StudioDocument::changed_since_key(const ChannelId& channel) const {
+  return std::find(unkeyed_.begin(), unkeyed_.end(), channel) != unkeyed_.end();
+}
+
+void StudioDocument::push(const QString& name, HighlightDocument after) {
+  int layer_after = current_layer_;
+  if (layer_after >= int(after.layers.size())) layer_after = int(after.layers.size()) - 1;
+  undo_.push(new HighlightEditCommand(*this, name, highlights_, current_layer_, std::move(after),
+                                      layer_after, interaction_));
+}
+
+void StudioDocument::insert_keys(const QString& name, const std::vector<ChannelId>& channels) {
+  HighlightDocument after = highlights_;
+  for (const ChannelId& c : channels)
+    insert_key(after, c, frame(), shown_document_);
+  std::erase_if(unkeyed_, [&](const ChannelId& c) {
+    return std::find(channels.begin(), channels.end(), c) != channels.end();
+  });
+  if (after == highlights_) {
+    refresh_shown();
+    Q_EMIT changed();
+    return;
+  }
+  keep_unkeyed_ = true;
+  push(name, std::move(after));
+  keep_unkeyed_ = false;
+}
+
+void StudioDocument::insert_camera_key(const CameraState& camera) {
+  HighlightDocument after = highlights_;
+  if (after.camera_keys.empty()) after.camera = camera;
+  HighlightDocument values = shown_document_;
+  values.camera = camera;
+  insert_key(after, ChannelId::camera(), frame(), values);
+  push(tr("Key Camera"), std::move(after));
+}
+
+bool StudioDocument::remove_keys_on_frame(const QString& name,
+                                          const std::vector<ChannelId>& channels) {
+  HighlightDocument after = highlights_;
+  bool any = false;
+  for (const ChannelId& c : channels)
+    any = remove_key(after, {c, frame()}) || any;
+  if (any) push(name, std::move(after));
+  return any;
+}
+
+void StudioDocument::edit_keys(const QString& name,
+                               const std::function<void(HighlightDocument&)>& change) {
+  HighlightDocument after = highlights_;
+  change(after);
+  const Timeline& t = after.timeline;
+  after.timeline.current = std::clamp(t.current, t.first, std::max(t.first, t.last));
+  if (after == highlights_) return;
+  push(name, std::move(after));
 }
 
 void StudioDocument::edit(const QString& name,
                           const std::function<void(HighlightDocument&)>& change) {
-  HighlightDocument after = highlights_;
+  HighlightDocument after = shown_document_;
   change(after);
-  if (after == highlights_) return;
-  if (shown_ && after.layers.size() == highlights_.layers.size()) {
+  if (after == shown_document_) return;
+  // Anchors follow the maximum shown on a still document; on a keyed one, where the shot is
+  // tracked from its first frame, only an edit there anchors (elsewhere it would move the whole
+  // shot's choice to what one frame happens to show).
+  const bool anchors =
+      !highlights_.animated() || highlights_.timeline.current == highlights_.timeline.first;
+  if (anchors && shown_ && after.layers.size() == shown_document_.layers.size()) {
     for (std::size_t i = 0; i < after.layers.size(); ++i) {
       HighlightLayer& l = after.layers[i];
-      const HighlightLayer& before = highlights_.layers[i];
+      const HighlightLayer& before = shown_document_.layers[i];
       // A region or anchor the edit sets itself is the artist's choice; layers added, removed or
       // reordered are matched by position only, so they are left alone.
       if (l.anchor || before.anchor || l.method != HighlightMethod::ProjectedTexture
@@ -70,10 +157,19 @@ void StudioDocument::edit(const QString& name,
       l.anchor = shown_(int(i));
     }
   }
-  int layer_after = current_layer_;
-  if (layer_after >= int(after.layers.size())) layer_after = int(after.layers.size()) - 1;
-  undo_.push(new HighlightEditCommand(*this, name, highlights_, current_layer_, std::move(after),
-                                      layer_after, interaction_));
+  FrameEdit written = apply_frame_edit(highlights_, shown_document_, after, frame(), auto_key_);
+  for (const ChannelId& c : written.unkeyed)
+    if (!changed_since_key(c)) unkeyed_.push_back(c);
+  unkeyed_values_ = std::move(after);
+  if (written.document == highlights_) {
+    // Only changes since the key: shown, not yet part of the document.
+    refresh_shown();
+    Q_EMIT changed();
+    return;
+  }
+  keep_unkeyed_ = true;
+  push(name, std::move(written.document));
+  keep_unkeyed_ = false;
 }
 
 void StudioDocument::edit_layer(int index, const QString& name,
@@ -94,7 +190,14 @@ void StudioDocument::end_interaction() {
 }
 
 void StudioDocument::restore(const HighlightDocument& highlights, int current_layer) {
+  // The frame is where the artist is, not part of an edit.
+  const int frame = highlights_.timeline.current;
   highlights_ = highlights;
+  const Timeline& t = highlights_.timeline;
+  highlights_.timeline.current = std::clamp(frame, t.first, t.last);
+  if (!keep_unkeyed_) unkeyed_.clear();
+  refresh_shown();
+  if (highlights_.timeline.current != frame) Q_EMIT frame_changed(highlights_.timeline.current);
   Q_EMIT changed();
   if (current_layer >= int(highlights_.layers.size()))
     current_layer = int(highlights_.layers.size()) - 1;
@@ -224,6 +327,7 @@ std::vector<std::string> StudioDocument::save(const std::filesystem::path& given
   sidecar_ = sidecar;
   const bool layers_renamed = out.layers != highlights_.layers;
   highlights_ = std::move(out);
+  refresh_shown();
   // Earlier steps name textures relative to the old folder: they cannot be undone into this one.
   if (layers_renamed) {
     undo_.clear();

@@ -1,8 +1,13 @@
 #pragma once
 // The document an artist edits in Studio: the character (its surface and curvature, read-only
 // once loaded), the highlight document saved in the sidecar, the textures its layers use, the
-// current layer, and the undo stack every edit goes through. Widgets never change the highlight
-// document directly: they call edit(), which records an undoable command.
+// current layer, the current frame, and the undo stack every edit goes through. Widgets never
+// change the highlight document directly: they call edit(), which records an undoable command.
+//
+// Two documents: highlights() is the keyed document that is saved; shown() is the still document
+// of the current frame that panels and views display, with the changes since the key (edits of
+// keyed channels made without auto-key, kept on show until the frame changes or they are keyed).
+// edit() works on shown() and writes the change back into the keys (document_keys.hpp).
 
 #include <filesystem>
 #include <functional>
@@ -14,6 +19,7 @@
 #include <QString>
 #include <QUndoStack>
 
+#include "glint/geometry/document_keys.hpp"
 #include "glint/geometry/highlight_document.hpp"
 #include "glint/geometry/open_model.hpp"
 
@@ -33,6 +39,7 @@ class StudioDocument : public QObject {
   const Surface& surface() const { return *model_->surface; }
   const CurvatureField& curvature() const { return *model_->curvature; }
   const HighlightDocument& highlights() const { return highlights_; }
+  const HighlightDocument& shown() const { return shown_document_; }
   const std::filesystem::path& sidecar_path() const { return sidecar_; }
   TextureStore& textures() { return textures_; }
   QUndoStack* undo_stack() { return &undo_; }
@@ -44,8 +51,26 @@ class StudioDocument : public QObject {
   void set_current_layer(int index);
   const HighlightLayer* layer(int index) const;
 
-  // One undoable edit of the highlight document. Edits made between begin_interaction() and
-  // end_interaction() (a drag, a slider move, a brush stroke) merge into one undo step.
+  // The current frame (the timeline's; not an undo step, it drops the changes since the key).
+  int frame() const { return highlights_.timeline.current; }
+  void set_frame(int frame);
+  bool auto_key() const { return auto_key_; }
+  void set_auto_key(bool on);
+  // Keyed channels changed on this frame and not keyed (shown in orange, keyed by insert_keys).
+  const std::vector<ChannelId>& changed_since_key() const { return unkeyed_; }
+  bool changed_since_key(const ChannelId& channel) const;
+  // Keys the channels on the current frame with the values shown; one undo step.
+  void insert_keys(const QString& name, const std::vector<ChannelId>& channels);
+  // Keys the camera on the current frame as the view shows it; one undo step.
+  void insert_camera_key(const CameraState& camera);
+  // Removes the channels' keys on the current frame; one undo step. False when there were none.
+  bool remove_keys_on_frame(const QString& name, const std::vector<ChannelId>& channels);
+  // An edit of the keyed document itself (keys, the timeline); one undo step.
+  void edit_keys(const QString& name, const std::function<void(HighlightDocument&)>& change);
+
+  // One undoable edit of the highlight document, as shown on the current frame. Edits made between
+  // begin_interaction() and end_interaction() (a drag, a slider move, a brush stroke) merge into
+  // one undo step.
   void edit(const QString& name, const std::function<void(HighlightDocument&)>& change);
   void edit_layer(int index, const QString& name,
                   const std::function<void(HighlightLayer&)>& change);
@@ -80,14 +105,22 @@ class StudioDocument : public QObject {
   void model_replaced();
   void changed();  // the highlight document changed (any edit, undo or redo)
   void current_layer_changed(int index);
+  void frame_changed(int frame);
   void texture_changed(const QString& id);
   void modified_changed(bool modified);
 
  private:
   void emit_modified();
+  void push(const QString& name, HighlightDocument after);
+  void refresh_shown();
 
   std::unique_ptr<LoadedModel> model_;
   HighlightDocument highlights_;
+  HighlightDocument shown_document_;
+  std::vector<ChannelId> unkeyed_;
+  HighlightDocument unkeyed_values_;  // a still document holding the values of unkeyed_
+  bool auto_key_ = false;
+  bool keep_unkeyed_ = false;  // an edit's own push keeps the changes it reports
   std::filesystem::path sidecar_;
   TextureStore textures_;
   QUndoStack undo_;

@@ -61,7 +61,7 @@ LayersPanel::LayersPanel(StudioDocument& document, QWidget* parent)
 void LayersPanel::refresh() {
   refreshing_ = true;
   const QSignalBlocker block(list_);
-  const auto& layers = document_.highlights().layers;
+  const auto& layers = document_.shown().layers;
   while (list_->count() > int(layers.size()))
     delete list_->takeItem(list_->count() - 1);
   while (list_->count() < int(layers.size())) {

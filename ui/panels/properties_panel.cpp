@@ -1,8 +1,10 @@
 #include "panels/properties_panel.hpp"
 
 #include <cmath>
+#include <map>
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -12,16 +14,29 @@
 #include <QVBoxLayout>
 
 #include "glint/geometry/builtin_id.hpp"
+#include "glint/geometry/document_channels.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "document/studio_document.hpp"
 #include "panels/widgets.hpp"
+#include "timeline/key_context.hpp"
 
 namespace glint::ui {
 
 namespace {
 constexpr double kDegrees = 180.0 / M_PI;
+
+// The keyable channel a field edits, by the sidecar's name; empty for one that is not keyable.
+QString channel_mark(const QString& key) {
+  static const std::map<QString, QString> names = {
+      {"translate_u", "offsets.translate_u"},   {"translate_v", "offsets.translate_v"},
+      {"rotation", "offsets.rotation_degrees"}, {"scale_u", "offsets.scale_u"},
+      {"scale_v", "offsets.scale_v"},           {"anjyo.rotation", "anjyo.rotation_degrees"}};
+  const auto at = names.find(key);
+  const QString name = at == names.end() ? key : at->second;
+  return parse_layer_channel(name.toStdString()) ? name : QString();
 }
+}  // namespace
 
 PropertiesPanel::PropertiesPanel(StudioDocument& document, QWidget* parent)
     : QWidget(parent), document_(document) {
@@ -53,6 +68,7 @@ PropertiesPanel::PropertiesPanel(StudioDocument& document, QWidget* parent)
   texture_row->addWidget(paint);
   form->addRow(tr("Texture"), texture_row);
   color_ = new ColorButton(look);
+  mark_channel(color_, "color");
   form->addRow(tr("Colour"), color_);
   blend_ = new QComboBox(look);
   blend_->addItems({tr("Normal"), tr("Add"), tr("Screen")});
@@ -177,6 +193,7 @@ SliderField* PropertiesPanel::add_field(QWidget* group, const QString& key, cons
                                         std::function<void(HighlightLayer&, double)> set) {
   auto* f = new SliderField(lo, hi, step, decimals, group);
   f->setObjectName(key);
+  if (const QString mark = channel_mark(key); !mark.isEmpty()) mark_channel(f, mark);
   static_cast<QFormLayout*>(group->layout())->addRow(label, f);
   connect(f, &SliderField::drag_started, this, [this] { document_.begin_interaction(); });
   connect(f, &SliderField::drag_finished, this, [this] { document_.end_interaction(); });
@@ -212,8 +229,14 @@ void PropertiesPanel::refresh() {
   empty_->setVisible(!l);
   body_->setVisible(l != nullptr);
   if (!l) return;
-  for (const Binding& b : bindings_)
+  for (const Binding& b : bindings_) {
     b.field->set_value(b.get(*l));
+    const auto channel = channel_of_mark(document_, marked_channel(b.field));
+    b.field->spin_box()->setStyleSheet(channel ? key_state_style(key_state(document_, *channel))
+                                               : QString());
+  }
+  color_->setStyleSheet(key_state_style(key_state(document_, ChannelId::color(l->id)))
+                            .replace("QAbstractSpinBox", "QToolButton"));
   const QSignalBlocker a(method_), b(texture_), c(blend_);
   method_->setCurrentIndex(l->method == HighlightMethod::ProjectedTexture ? 0 : 1);
   int index = texture_->findData(QString::fromStdString(l->texture));

@@ -19,6 +19,7 @@
 
 #include "document/studio_document.hpp"
 #include "panels/widgets.hpp"
+#include "timeline/key_context.hpp"
 
 namespace glint::ui {
 
@@ -49,6 +50,7 @@ ScenePanel::ScenePanel(StudioDocument& document, QWidget* parent)
     xyz_row->addWidget(box);
   }
   light_form->addRow(tr("Direction"), xyz_row);
+  mark_channel(light, "light");  // I over the light's fields keys the light
   column->addWidget(light);
 
   auto* shading = new QGroupBox(tr("Toon Shading"), this);
@@ -138,7 +140,7 @@ void ScenePanel::set_light(const glm::vec3& towards_light) {
 }
 
 void ScenePanel::refresh() {
-  const HighlightDocument& d = document_.highlights();
+  const HighlightDocument& d = document_.shown();
   const glm::vec3 l =
       glm::length(d.light.vector) > 0 ? glm::normalize(d.light.vector) : glm::vec3(0, 0, 1);
   // While the angles are dragged they are the truth (the azimuth is undefined at the poles).
@@ -146,9 +148,13 @@ void ScenePanel::refresh() {
     azimuth_->set_value(std::atan2(l.x, l.z) * kDegrees);
     elevation_->set_value(std::asin(std::clamp(l.y, -1.f, 1.f)) * kDegrees);
   }
+  const QString style = key_state_style(key_state(document_, ChannelId::light()));
+  azimuth_->spin_box()->setStyleSheet(style);
+  elevation_->spin_box()->setStyleSheet(style);
   for (int i = 0; i < 3; ++i) {
     const QSignalBlocker block(xyz_[i]);
     xyz_[i]->setValue(l[i]);
+    xyz_[i]->setStyleSheet(style);
   }
   const QSignalBlocker block(ramp_);
   ramp_->setCurrentIndex(std::max(0, ramp_->findData(QString::fromStdString(d.ramp))));

@@ -108,7 +108,7 @@ void TextureLibraryPanel::select_current() {
 void TextureLibraryPanel::refresh_document_textures() {
   // The textures the document's layers use that are not built in, after the built-ins.
   std::set<std::string> ids;
-  for (const HighlightLayer& l : document_.highlights().layers)
+  for (const HighlightLayer& l : document_.shown().layers)
     if (!TextureStore::is_builtin(l.texture)) ids.insert(l.texture);
   // Most edits (a drag, a slider) change no texture: nothing to redraw then.
   if (ids == shown_ids_ && list_->count() == builtin_count_ + int(ids.size())) return;

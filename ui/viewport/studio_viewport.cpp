@@ -201,7 +201,7 @@ void StudioViewport::update_overlay() {
         make_projector_gizmo(solved->frame, [this](const glm::vec3& p) { return to_screen(p); });
   if (document_.has_model()) {
     overlay_state_.light_dot =
-        light_dot(overlay_state_.light, camera_axes(), document_.highlights().light.vector,
+        light_dot(overlay_state_.light, camera_axes(), document_.shown().light.vector,
                   &overlay_state_.light_in_front);
   }
   overlay_state_.show_light = gizmos_visible_ && document_.has_model();

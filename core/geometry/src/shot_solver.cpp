@@ -162,6 +162,7 @@ const TrackedFrame& ShotSolver::solve(const HighlightDocument& document, int fra
     const TrackedFrame* previous = frames_.empty() ? nullptr : &frames_.back();
     TrackedFrame next = step(document_, f, previous);
     frames_.push_back(std::move(next));
+    ++solved_count_;
   }
   // The offsets of this frame on the tracked automatic frames.
   result_ = frames_[index];

@@ -16,8 +16,9 @@
 // - a maximum more than half a projector size away from the previous frame's (the nearest one
 //   disappeared) is reported as a jump, never hidden.
 //
-// Frames are cached until the document changes (other than in its offsets), so frame N is the same picture whether one
-// plays, scrubs or jumps there, in Studio or in the CLI.
+// Frames are cached until the document changes (other than in its offsets, which never change
+// what a layer tracks), so frame N is the same picture whether one plays, scrubs or jumps there,
+// in Studio or in the CLI.
 
 #include <optional>
 #include <vector>
@@ -59,6 +60,8 @@ class ShotSolver {
   const TrackedFrame& solve(const HighlightDocument& document, int frame);
   // Frames solved so far for the current document.
   std::size_t cached_frames() const { return frames_.size(); }
+  // Frames solved since construction (cached ones not counted again).
+  std::size_t frames_solved() const { return solved_count_; }
 
  private:
   TrackedFrame step(const HighlightDocument& document, int frame, const TrackedFrame* previous);
@@ -67,6 +70,7 @@ class ShotSolver {
   HighlightDocument document_;  // what the cache holds frames of (tracking_key of the document)
   std::vector<TrackedFrame> frames_;
   TrackedFrame result_;  // the frame asked for, with its offsets
+  std::size_t solved_count_ = 0;
 };
 
 }  // namespace glint
