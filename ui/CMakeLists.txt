@@ -31,6 +31,12 @@ add_library(glint_ui STATIC
   viewport/projector_gizmo.cpp
   viewport/region_overlay.cpp
   viewport/studio_viewport.cpp
+  viewport/tools/camera_drag.cpp
+  viewport/tools/document_edit.cpp
+  viewport/tools/light_drag.cpp
+  viewport/tools/projector_drag.cpp
+  viewport/tools/region_stroke.cpp
+  viewport/tools/texture_stroke.cpp
   viewport/viewport_overlay.cpp
   viewport/vtk_viewport.cpp
 )

@@ -254,9 +254,10 @@ void MainWindow::frame_changed() {
   viewport_->camera_moved();
 }
 
-std::vector<ChannelId> MainWindow::insert_key() {
-  std::vector<ChannelId> channels = channels_to_key(
-      document_, QApplication::widgetAt(QCursor::pos()), QApplication::focusWidget(), central_);
+std::vector<ChannelId> MainWindow::insert_key(QWidget* hovered) {
+  std::vector<ChannelId> channels =
+      channels_to_key(document_, hovered ? hovered : QApplication::widgetAt(QCursor::pos()),
+                      QApplication::focusWidget(), central_);
   if (channels.empty()) return channels;
   document_.insert_keys(tr("Insert Key"), channels);
   statusBar()->showMessage(
@@ -269,9 +270,10 @@ std::vector<ChannelId> MainWindow::insert_key() {
   return channels;
 }
 
-std::vector<ChannelId> MainWindow::delete_key() {
-  std::vector<ChannelId> channels = channels_to_key(
-      document_, QApplication::widgetAt(QCursor::pos()), QApplication::focusWidget(), central_);
+std::vector<ChannelId> MainWindow::delete_key(QWidget* hovered) {
+  std::vector<ChannelId> channels =
+      channels_to_key(document_, hovered ? hovered : QApplication::widgetAt(QCursor::pos()),
+                      QApplication::focusWidget(), central_);
   if (!document_.remove_keys_on_frame(tr("Delete Key"), channels)) {
     statusBar()->showMessage(tr("No key on frame %1 to delete").arg(document_.frame()), 4000);
     return {};

@@ -58,10 +58,11 @@ class MainWindow : public QMainWindow {
   TexturePainter* painter() const { return painter_; }
   TextureLibraryPanel* texture_library() const { return library_; }
   TimelinePanel* timeline() const { return timeline_; }
-  // Insert Key (I): keys what the cursor is over (key_context.hpp); Alt+I removes those keys on
-  // the current frame. Returns the channels keyed or unkeyed.
-  std::vector<ChannelId> insert_key();
-  std::vector<ChannelId> delete_key();
+  // Insert Key (I): keys what the cursor is over (key_context.hpp) — `hovered`, or the widget
+  // under the mouse pointer; Alt+I removes those keys on the current frame. Returns the channels
+  // keyed or unkeyed.
+  std::vector<ChannelId> insert_key(QWidget* hovered = nullptr);
+  std::vector<ChannelId> delete_key(QWidget* hovered = nullptr);
   Autosave& autosave() { return *autosave_; }
   // After a crash: asks whether to restore the newest recovery record a Studio that no longer
   // runs left behind (autosave.hpp). True when a restore was started.

@@ -8,6 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(glint_core STATIC
   src/anjyo.cpp
   src/atomic_file.cpp
+  src/closest_point.cpp
   src/curvature.cpp
   src/direction_field.cpp
   src/document_at_frame.cpp

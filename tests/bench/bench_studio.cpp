@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <QApplication>
 #include <QMouseEvent>
@@ -24,6 +25,7 @@
 #include <vtkRenderer.h>
 
 #include "glint/geometry/elapsed.hpp"
+#include "glint/geometry/sidecar.hpp"
 #include "glint/render/camera_setup.hpp"
 #include "glint/render/offscreen_window.hpp"
 
@@ -69,7 +71,7 @@ struct StudioScene {
   std::unique_ptr<ui::StudioViewport> viewport;
   double open_ms = 0, first_frame_ms = 0;
 
-  explicit StudioScene(int which = 0) {
+  explicit StudioScene(int which = 0, std::optional<HighlightDocument> shot = std::nullopt) {
     const std::filesystem::path file = model_for(which);
     const auto start = std::chrono::steady_clock::now();
     auto model = open_model(file, std::filesystem::temp_directory_path() / "bench.glint.json", {});
@@ -79,7 +81,7 @@ struct StudioScene {
     d.layers.push_back(layer);
     layer.texture = "builtin:sparkle";
     d.layers.push_back(layer);  // two layers, as in the renderer's benchmark
-    document.adopt(std::move(model), d);
+    document.adopt(std::move(model), shot.value_or(d));
     viewport = std::make_unique<ui::StudioViewport>(document, brush);
     viewport->resize(kWidth, kHeight);
     viewport->show();
@@ -150,6 +152,37 @@ void BM_StudioLightFrame(benchmark::State& state) {
   scene.document.end_interaction();
 }
 
+// The example shot on the demo character (a light sweep, keyed offsets, two layers).
+HighlightDocument example_shot() {
+  return load_sidecar(std::filesystem::path(GLINT_EXAMPLES_DIR) / "bear-turntable.glint.json");
+}
+
+// A scrub step: the timeline moves one frame (forward through the shot, then back, as a drag on
+// the ruler does), and the frame is drawn: evaluation, tracking (a new search for frames not yet
+// solved; cached ones on the way back), the renderer's uniforms and the render.
+void BM_StudioScrubFrame(benchmark::State& state) {
+  StudioScene scene(0, example_shot());
+  ui::StudioViewport& v = *scene.viewport;
+  const Timeline t = scene.document.highlights().timeline;
+  int frame = t.first, direction = 1;
+  for (auto _ : state) {
+    if (frame + direction > t.last || frame + direction < t.first) direction = -direction;
+    frame += direction;
+    scene.document.set_frame(frame);
+    render_and_read(v);
+  }
+  state.counters["frames"] = double(t.frame_count());
+}
+
+// The same shot drawn again on one frame: the still frame a scrub step is measured against.
+void BM_StudioShotStillFrame(benchmark::State& state) {
+  StudioScene scene(0, example_shot());
+  scene.document.set_frame(48);
+  render_and_read(*scene.viewport);
+  for (auto _ : state)
+    render_and_read(*scene.viewport);
+}
+
 // The demo mesh in VTK's default pipeline (Phong, one headlight), framed from the front.
 vtkSmartPointer<vtkRenderer> stock_renderer(StudioScene& scene) {
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
@@ -190,6 +223,8 @@ BENCHMARK(BM_StudioDragFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Mi
 BENCHMARK(BM_StudioStillFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_StudioOrbitFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_StudioLightFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_StudioScrubFrame)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_StudioShotStillFrame)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(BM_StockVtkInViewport)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_StockVtkWindow)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 

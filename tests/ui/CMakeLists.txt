@@ -18,6 +18,8 @@ set(glint_ui_test_functions
   timelineKeysAnOffsetAndScrubsBetweenTheKeys
   keyedFieldShowsItsStateAndInsertKeyKeysIt
   autosaveRestoresAfterAKilledProcess
+  pinnedHighlightStaysOnTheSurfaceAndItsKeysMoveIt
+  escapeCancelsADragAndRestoresItsStart
   dragMovesHighlightOverSurfaceAndUndoRestores
   rotateWithRingAndModifierDrag
   scaleWithHandlesAndWheel

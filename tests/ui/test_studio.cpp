@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -479,11 +480,11 @@ class StudioTest : public QObject {
     const Blob at1 = green_blob(f.grab());
     QVERIFY(at1.pixels > 50);
     // Frame 1: I over the viewport keys the layer's placement.
-    QCursor::setPos(f.viewport().mapToGlobal(f.viewport().rect().center()));
     const std::uint32_t id = doc.shown().layers[0].id;
     const ChannelId u = ChannelId::of_layer(id, LayerChannel::TranslateU);
     const ChannelId v = ChannelId::of_layer(id, LayerChannel::TranslateV);
-    const std::vector<ChannelId> keyed = f.window().insert_key();
+    // (The widget under the pointer is given: tests share one X display two at a time.)
+    const std::vector<ChannelId> keyed = f.window().insert_key(&f.viewport());
     QVERIFY(std::find(keyed.begin(), keyed.end(), u) != keyed.end());
     QVERIFY(std::find(keyed.begin(), keyed.end(), v) != keyed.end());
     // Frame 24 by a click on the ruler; with auto-key on, dragging the highlight keys the move.
@@ -546,8 +547,7 @@ class StudioTest : public QObject {
     QVERIFY(doc.changed_since_key(u));
     QVERIFY(field->spin_box()->styleSheet().contains("#d9822b"));
     // I over the field keys it there (yellow); undo takes the key away again.
-    QCursor::setPos(field->slider()->mapToGlobal(field->slider()->rect().center()));
-    QCOMPARE(f.window().insert_key(), std::vector<ChannelId>{u});
+    QCOMPARE(f.window().insert_key(field->slider()), std::vector<ChannelId>{u});
     QCOMPARE(key_frames(doc.highlights(), u), (std::vector<int>{1, 10}));
     QVERIFY(!doc.changed_since_key(u));
     QVERIFY(field->spin_box()->styleSheet().contains("#c9b33a"));
@@ -683,6 +683,123 @@ class StudioTest : public QObject {
     }
     QVERIFY(ui::orphaned_recoveries().empty());
     qunsetenv("GLINT_RECOVERY_DIR");
+  }
+
+  void pinnedHighlightStaysOnTheSurfaceAndItsKeysMoveIt() {
+    const std::filesystem::path folder = dir() / "pinned";
+    std::filesystem::create_directories(folder);
+    std::filesystem::copy_file(kBear, folder / "bear.off",
+                               std::filesystem::copy_options::overwrite_existing);
+    StudioFixture f;
+    QVERIFY(f.open(folder / "bear.off"));
+    f.mark_layer(0);
+    ui::StudioDocument& doc = f.document();
+    const Blob start = green_blob(f.grab());
+    QVERIFY(start.pixels > 50);
+    // Following the light, a new light moves the highlight; pinned, it stays.
+    const auto light = [&](const glm::vec3& l) {
+      doc.edit("Light", [&](HighlightDocument& d) { d.light = Light::directional(l); });
+      return green_blob(f.grab());
+    };
+    const glm::vec3 before = doc.shown().light.vector;
+    const Blob followed = light({-0.5f, 0.3f, 1.f});
+    QVERIFY(distance(followed.centroid, start.centroid) > 10);
+    light(before);
+    auto* mode = f.window().properties_panel()->findChild<QComboBox*>("anchor_mode");
+    QVERIFY(mode);
+    mode->setCurrentIndex(1);
+    Q_EMIT mode->activated(1);
+    QCOMPARE(doc.shown().layers[0].anchor_mode, AnchorMode::Surface);
+    const Blob pinned = green_blob(f.grab());
+    QVERIFY(distance(pinned.centroid, start.centroid) < 1.5);  // pinned where it was
+    const Blob stayed = light({-0.5f, 0.3f, 1.f});
+    QVERIFY2(distance(stayed.centroid, start.centroid) < 3,
+             qPrintable(QString("moved %1 px").arg(distance(stayed.centroid, start.centroid))));
+    // Keys of the point: frame 1 by I, frame 20 by a drag with auto-key; frame 10 lies between.
+    const ChannelId pin = ChannelId::pin(doc.shown().layers[0].id);
+    const std::vector<ChannelId> keyed = f.window().insert_key(&f.viewport());
+    QVERIFY(std::find(keyed.begin(), keyed.end(), pin) != keyed.end());
+    doc.set_frame(20);
+    f.window().timeline()->auto_key_action()->setChecked(true);
+    f.grab();
+    const QPointF c = qt(f.viewport().projector_gizmo()->center);
+    drag(&f.viewport(), c, c + QPointF(-60, 40));
+    QCOMPARE(key_frames(doc.highlights(), pin), (std::vector<int>{1, 20}));
+    const Blob at20 = green_blob(f.grab());
+    QVERIFY(distance(at20.centroid, stayed.centroid) > 40);
+    doc.set_frame(10);
+    const Blob at10 = green_blob(f.grab());
+    const double t = 9.0 / 19.0, s = t * t * (3 - 2 * t);  // smooth keys ease
+    const QPointF predicted = stayed.centroid + (at20.centroid - stayed.centroid) * s;
+    QVERIFY2(distance(at10.centroid, predicted) < 6,
+             qPrintable(QString("frame 10 at (%1, %2), predicted (%3, %4)")
+                            .arg(at10.centroid.x())
+                            .arg(at10.centroid.y())
+                            .arg(predicted.x())
+                            .arg(predicted.y())));
+    // Saved and read back with its mode and keys.
+    QVERIFY(f.window().save_as(folder / "pinned.glint.json"));
+    const HighlightDocument saved = load_sidecar(folder / "pinned.glint.json");
+    QCOMPARE(saved.layers[0].anchor_mode, AnchorMode::Surface);
+    QCOMPARE(saved.layers[0].keys.pin.size(), std::size_t(2));
+  }
+
+  // Esc during a drag cancels it: the highlight, the camera, a keyed value go back to where the
+  // press found them, and nothing is left on the undo stack.
+  void escapeCancelsADragAndRestoresItsStart() {
+    StudioFixture f;
+    QVERIFY(f.open(kBear));
+    ui::StudioDocument& doc = f.document();
+    ui::StudioViewport& view = f.viewport();
+    f.grab();
+    const auto mouse = [&](QEvent::Type type, QPointF p, Qt::MouseButtons buttons) {
+      QMouseEvent e(type, p, view.mapToGlobal(p), Qt::LeftButton, buttons, Qt::NoModifier);
+      QApplication::sendEvent(&view, &e);
+    };
+    const auto escape = [&] {
+      QKeyEvent override(QEvent::ShortcutOverride, Qt::Key_Escape, Qt::NoModifier);
+      QApplication::sendEvent(&view, &override);
+      QVERIFY(override.isAccepted());  // the view's, not a window shortcut's
+      QTest::keyClick(&view, Qt::Key_Escape);
+    };
+    const auto half_drag = [&](QPointF from, QPointF by) {
+      mouse(QEvent::MouseButtonPress, from, Qt::LeftButton);
+      for (int i = 1; i <= 6; ++i)
+        mouse(QEvent::MouseMove, from + by * (i / 6.0), Qt::LeftButton);
+      f.grab();
+    };
+    // A highlight drag.
+    const HighlightDocument before = doc.highlights();
+    const int steps = doc.undo_stack()->count();
+    const QPointF c = qt(view.projector_gizmo()->center);
+    half_drag(c, QPointF(60, 20));
+    QVERIFY(view.interacting());
+    QVERIFY(doc.shown().layers[0].offsets.translate_u != before.layers[0].offsets.translate_u);
+    escape();
+    QVERIFY(!view.interacting());
+    mouse(QEvent::MouseButtonRelease, c + QPointF(60, 20), Qt::NoButton);
+    QCOMPARE(doc.highlights().layers[0].offsets, before.layers[0].offsets);
+    QCOMPARE(doc.undo_stack()->count(), steps);
+    QVERIFY(!doc.undo_stack()->canRedo());
+    // An orbit.
+    const CameraState camera = camera_state(view.camera());
+    half_drag(QPointF(30, 30), QPointF(80, 40));
+    QVERIFY(!(camera_state(view.camera()) == camera));
+    escape();
+    mouse(QEvent::MouseButtonRelease, QPointF(110, 70), Qt::NoButton);
+    QVERIFY(camera_state(view.camera()) == camera);
+    // With auto-key on a keyed channel: the key the drag made goes again.
+    const ChannelId u = ChannelId::of_layer(doc.shown().layers[0].id, LayerChannel::TranslateU);
+    doc.insert_keys("Key", {u});
+    doc.set_frame(30);
+    f.window().timeline()->auto_key_action()->setChecked(true);
+    const HighlightDocument keyed = doc.highlights();
+    f.grab();
+    half_drag(qt(view.projector_gizmo()->center), QPointF(-50, 0));
+    QCOMPARE(key_frames(doc.highlights(), u), (std::vector<int>{1, 30}));
+    escape();
+    QCOMPARE(doc.highlights(), keyed);
+    QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{1});
   }
 
   void keyedShotKeepsItsKeysThroughAnEditAndASave() {

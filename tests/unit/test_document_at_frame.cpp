@@ -105,5 +105,32 @@ TEST(LayerIds, AssignedInDocumentOrderAfterTheLargest) {
   EXPECT_EQ(next_layer_id(d), 8u);
 }
 
+TEST(DocumentAtFrame, PinKeysGiveTheEarlierPointAndTheWayToTheNext) {
+  HighlightDocument d;
+  HighlightLayer l;
+  l.id = 1;
+  l.anchor_mode = AnchorMode::Surface;
+  l.anchor = SurfacePoint{5, 0.1f, 0.1f};
+  const SurfacePoint a{7, 0.2f, 0.3f}, b{9, 0.5f, 0.5f}, c{11, 0.f, 0.f};
+  l.keys.pin = {{1, a, Interpolation::Linear}, {11, b, Interpolation::Smooth}, {21, c}};
+  d.layers = {l};
+  const HighlightLayer at0 = document_at_frame(d, 0).layers[0];
+  EXPECT_EQ(at0.anchor, a);
+  EXPECT_FALSE(at0.pin_segment.has_value());
+  const HighlightLayer at6 = document_at_frame(d, 6).layers[0];
+  EXPECT_EQ(at6.anchor, a);
+  ASSERT_TRUE(at6.pin_segment.has_value());
+  EXPECT_EQ(at6.pin_segment->to, b);
+  EXPECT_FLOAT_EQ(at6.pin_segment->progress, 0.5f);  // linear
+  // Smooth keys ease in and out of each point: 3t² − 2t³ at t = 0.25.
+  const HighlightLayer at13 = document_at_frame(d, 13.5).layers[0];
+  EXPECT_EQ(at13.anchor, b);
+  EXPECT_NEAR(at13.pin_segment->progress, 3 * 0.0625 - 2 * 0.015625, 1e-6);
+  const HighlightLayer at21 = document_at_frame(d, 21).layers[0];
+  EXPECT_EQ(at21.anchor, c);
+  EXPECT_FALSE(at21.pin_segment.has_value());
+  EXPECT_TRUE(at21.keys.empty());
+}
+
 }  // namespace
 }  // namespace glint

@@ -172,6 +172,39 @@ TEST(DocumentKeys, MovePasteRemoveAndRetime) {
   EXPECT_DOUBLE_EQ(document_at_frame(p, 20).layers[0].offsets.translate_u, 0.0);  // constant
 }
 
+TEST(DocumentKeys, ASurfacePointIsKeyedLikeAnyChannel) {
+  HighlightDocument d = shot();
+  d.layers[1].anchor_mode = AnchorMode::Surface;
+  d.layers[1].anchor = SurfacePoint{3, 0.2f, 0.2f};
+  const ChannelId pin = ChannelId::pin(9);
+  EXPECT_EQ(layer_channel_ids(d.layers[1]).back(), pin);
+  EXPECT_EQ(channel_label(d, pin), "Sheen · Surface point");
+  // Moved with auto-key on frame 20: a key there; without, a static move.
+  const FrameEdit keyed = edit_at(d, 20, true, [](HighlightDocument& e) {
+    e.layers[1].anchor = SurfacePoint{8, 0.5f, 0.25f};
+  });
+  ASSERT_EQ(keyed.document.layers[1].keys.pin.size(), 1u);
+  EXPECT_EQ(keyed.document.layers[1].keys.pin[0].frame, 20);
+  EXPECT_EQ(keyed.document.layers[1].keys.pin[0].value, (SurfacePoint{8, 0.5f, 0.25f}));
+  const FrameEdit moved = edit_at(d, 20, false, [](HighlightDocument& e) {
+    e.layers[1].anchor = SurfacePoint{8, 0.5f, 0.25f};
+  });
+  EXPECT_TRUE(moved.document.layers[1].keys.pin.empty());
+  EXPECT_EQ(moved.document.layers[1].anchor, (SurfacePoint{8, 0.5f, 0.25f}));
+  // Between two pin keys the still document carries the way between them; it never goes back
+  // into the keyed document.
+  HighlightDocument two = keyed.document;
+  two.layers[1].keys.pin.push_back({30, SurfacePoint{9, 0.f, 0.f}, Interpolation::Linear});
+  const FrameEdit still =
+      edit_at(two, 25, false, [](HighlightDocument& e) { e.layers[1].intensity = 0.5f; });
+  EXPECT_FALSE(still.document.layers[1].pin_segment.has_value());
+  EXPECT_EQ(still.document.layers[1].keys.pin, two.layers[1].keys.pin);
+  // Back to following the maximum: the pin keys go.
+  const FrameEdit back = edit_at(
+      two, 25, false, [](HighlightDocument& e) { e.layers[1].anchor_mode = AnchorMode::Maximum; });
+  EXPECT_TRUE(back.document.layers[1].keys.pin.empty());
+}
+
 TEST(DocumentKeys, ChannelsAndLabels) {
   const HighlightDocument d = shot();
   const std::vector<ChannelId> all = all_channels(d);

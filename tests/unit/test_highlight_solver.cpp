@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "glint/geometry/closest_point.hpp"
 #include "glint/geometry/highlight_solver.hpp"
 #include "glint/geometry/mesh_io.hpp"
 
@@ -223,6 +224,67 @@ TEST(HighlightSolver, HalfwayVectorLayersNeedNoSearch) {
   scene.document.layers = {layer};
   EXPECT_FALSE(scene.solver.solve(scene.document, scene.viewer)[0].found);
   EXPECT_EQ(scene.solver.stats().faces, 0u);
+}
+
+// A layer pinned to the surface stays on its point whatever the light does, with the frame of the
+// curvature there; between two pin keys it takes the surface point nearest the blend.
+TEST(HighlightSolver, APinnedLayerStaysOnItsSurfacePoint) {
+  const Surface surface{test::make_icosphere(4, 2.0)};
+  const CurvatureField curvature = surface.curvature(CurvatureOptions{});
+  HighlightSolver solver(surface, curvature);
+  HighlightDocument d;
+  HighlightLayer l;
+  l.id = 1;
+  l.anchor_mode = AnchorMode::Surface;
+  const TriangleMesh& m = surface.mesh();
+  const Index face = 100;
+  l.anchor = SurfacePoint{face, 0.3f, 0.3f};
+  const glm::uvec3 t = m.triangles[face];
+  const glm::dvec3 p0 = m.positions[t.x], p1 = m.positions[t.y], p2 = m.positions[t.z];
+  const glm::dvec3 pinned = p0 + 0.3 * (p1 - p0) + 0.3 * (p2 - p0);
+  d.layers = {l};
+  const Viewer viewer = Viewer::orthographic({0, 0, 1});
+  for (const glm::vec3 light : {glm::vec3(0, 0, 1), glm::vec3(1, 1, 0.2f), glm::vec3(-1, 0, -1)}) {
+    d.light = Light::directional(light);
+    const SolvedLayer& s = solver.solve(d, viewer)[0];
+    ASSERT_TRUE(s.found);
+    EXPECT_EQ(s.maximum.face, face);
+    EXPECT_LT(glm::length(glm::dvec3(s.frame.center) - pinned), 1e-6);
+    // Looking along the inward normal there (a sphere's normal is radial, to the mesh's accuracy).
+    EXPECT_GT(glm::dot(glm::dvec3(-s.frame.look), glm::normalize(pinned)), 0.999);
+  }
+  // Halfway to a point a quarter turn round: the surface point nearest the chord's midpoint,
+  // which on a sphere lies on the radius through it (to the level-4 mesh's 1 % accuracy).
+  const glm::dvec3 n = glm::normalize(pinned);
+  const glm::dvec3 side = glm::normalize(
+      glm::cross(n, std::abs(n.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0)));
+  const SurfacePoint far = closest_surface_point(m, 2.0 * side);
+  const glm::uvec3 tf = m.triangles[far.face];
+  const glm::dvec3 f0 = m.positions[tf.x], f1 = m.positions[tf.y], f2 = m.positions[tf.z];
+  const glm::dvec3 q = f0 + double(far.alpha) * (f1 - f0) + double(far.beta) * (f2 - f0);
+  EXPECT_LT(glm::length(q - 2.0 * side), 0.02 * 2.0);
+  d.layers[0].pin_segment = PinSegment{far, 0.5f};
+  const SolvedLayer& half = solver.solve(d, viewer)[0];
+  ASSERT_TRUE(half.found);
+  const glm::dvec3 expected = 2.0 * glm::normalize(0.5 * (pinned + q));
+  EXPECT_LT(glm::length(glm::dvec3(half.frame.center) - expected), 0.02 * 2.0);
+  // No anchor: nothing to show.
+  d.layers[0].anchor.reset();
+  d.layers[0].pin_segment.reset();
+  EXPECT_FALSE(solver.solve(d, viewer)[0].found);
+}
+
+TEST(ClosestPoint, MatchesTheTrianglesRegions) {
+  const glm::dvec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  const glm::dvec2 above = closest_on_triangle({0.2, 0.3, 5}, a, b, c);  // over the face
+  EXPECT_NEAR(above.x, 0.2, 1e-12);
+  EXPECT_NEAR(above.y, 0.3, 1e-12);
+  EXPECT_EQ(closest_on_triangle({-1, -1, 0}, a, b, c), glm::dvec2(0, 0));     // corner a
+  EXPECT_EQ(closest_on_triangle({3, -1, 0}, a, b, c), glm::dvec2(1, 0));      // corner b
+  EXPECT_EQ(closest_on_triangle({0.5, -2, 1}, a, b, c), glm::dvec2(0.5, 0));  // edge ab
+  const glm::dvec2 hyp = closest_on_triangle({1, 1, 0}, a, b, c);             // edge bc
+  EXPECT_NEAR(hyp.x, 0.5, 1e-12);
+  EXPECT_NEAR(hyp.y, 0.5, 1e-12);
 }
 
 }  // namespace

@@ -194,5 +194,25 @@ TEST(ShotSolver, AFrameIsTheSameWhicheverWayItIsReached) {
   EXPECT_EQ(played.cached_frames(), 5u);
 }
 
+// Pinned to the surface, a layer stays on its point through the whole light sweep: the tracking
+// never moves it to a maximum, reports no jump, and its frame never turns.
+TEST(ShotSolver, APinnedLayerIsNeverMovedByTheTracking) {
+  const Surface surface(load_mesh(test::model_path("cgal/bear.off")).mesh);
+  HighlightDocument d = sweep({0, 0.1f, 0}, 1.1, 60, 60);
+  d.layers[0].anchor_mode = AnchorMode::Surface;
+  d.layers[0].anchor = SurfacePoint{500, 0.2f, 0.3f};
+  ShotSolver shot(surface, surface.curvature(CurvatureOptions{}));
+  const SolvedLayer first = shot.solve(d, 1).layers[0].solved;
+  ASSERT_TRUE(first.found);
+  for (int f = 2; f <= 60; ++f) {
+    const TrackedLayer& l = shot.solve(d, f).layers[0];
+    ASSERT_TRUE(l.solved.found);
+    EXPECT_FALSE(l.jumped);
+    EXPECT_EQ(l.solved.maximum.face, 500u);
+    EXPECT_EQ(l.solved.frame.center, first.frame.center);
+    EXPECT_LT(rotation_degrees(l.solved.frame, first.frame), 1e-3);
+  }
+}
+
 }  // namespace
 }  // namespace glint

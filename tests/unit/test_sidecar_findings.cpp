@@ -198,6 +198,9 @@ TEST(SidecarSchema, WrittenFilesValidateAndRefusedOnesDoNot) {
   keyed.layers[1].keys.color = {{12, {0.5, 1, 0}}};
   keyed.layers[1].keys.visible = {{10, false}, {11, true}};
   keyed.layers[1].keys.texture = {{10, "builtin:sparkle"}, {20, "bear.textures/star-2.png"}};
+  keyed.layers[1].anchor_mode = AnchorMode::Surface;
+  keyed.layers[1].keys.pin = {{10, SurfacePoint{12, 0.3f, 0.25f}},
+                              {40, SurfacePoint{7, 1.f, 0.f}, Interpolation::Linear}};
   std::string files;
   for (std::size_t i = 0; i < documents.size(); ++i) {
     const std::filesystem::path file = dir / ("written-" + std::to_string(i) + ".glint.json");

@@ -161,7 +161,16 @@ INSTANTIATE_TEST_SUITE_P(
                 "offsets.rotation_degrees, offsets.scale_u, offsets.scale_v, intensity, threshold, "
                 "softness, anjyo.translate_u, anjyo.translate_v, anjyo.rotation_degrees, "
                 "anjyo.scale_u, anjyo.scale_v, anjyo.split_u, anjyo.split_v, anjyo.square_sigma, "
-                "color, visible, texture)"},
+                "color, visible, texture, pin)"},
+        BadKeys{"unknown anchor mode", "/layers/0/anchor_mode", "glued", "/layers/0/anchor_mode",
+                "expected one of maximum, surface, found 'glued'"},
+        BadKeys{"pin keys on a layer that follows the maximum", "/layers/0/keys/pin",
+                Json::array({{{"frame", 1},
+                              {"value", {{"face", 3}, {"barycentric", {0.2, 0.3}}}},
+                              {"interpolation", "linear"}}}),
+                "/layers/0/keys/pin",
+                "pin keys move a layer pinned to the surface; set anchor_mode to \"surface\" or "
+                "remove them"},
         BadKeys{"camera key without a view", "/camera/keys/0/focal_point", Json::array({0, 0, 3}),
                 "/camera/keys/0/focal_point",
                 "the camera's position and focal point are the same point"},
@@ -191,6 +200,32 @@ INSTANTIATE_TEST_SUITE_P(
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
       return name;
     });
+
+TEST(SidecarKeys, ASurfaceAnchoredLayerAndItsPinKeysRoundTrip) {
+  HighlightDocument d = keyed();
+  HighlightLayer& l = d.layers[0];
+  l.anchor_mode = AnchorMode::Surface;
+  l.anchor = SurfacePoint{12, 0.25f, 0.5f};
+  l.keys.pin = {{1, SurfacePoint{12, 0.25f, 0.5f}, Interpolation::Linear},
+                {30, SurfacePoint{40, 0.f, 1.f}, Interpolation::Ease}};
+  const std::string once = sidecar_to_json(d);
+  const HighlightDocument read = sidecar_from_json(once, "memory");
+  EXPECT_EQ(read, d);
+  EXPECT_EQ(sidecar_to_json(read), once);
+  EXPECT_NE(once.find("\"anchor_mode\": \"surface\""), std::string::npos);
+  // A layer that follows the maximum writes no mode (files read and write as before).
+  EXPECT_EQ(sidecar_to_json(keyed()).find("anchor_mode"), std::string::npos);
+  // Pinned without a point is refused.
+  Json j = Json::parse(once);
+  j["layers"][0]["anchor"] = nullptr;
+  j["layers"][0]["keys"].erase("pin");
+  try {
+    sidecar_from_json(j.dump(2), "pin.glint.json");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place(), "/layers/0/anchor_mode");
+  }
+}
 
 TEST(SidecarKeys, AMillionKeysAreRefusedBeforeTheyAreRead) {
   Json j = Json::parse(sidecar_to_json(keyed()));

@@ -18,6 +18,7 @@ HighlightEditCommand::HighlightEditCommand(StudioDocument& document, const QStri
 
 void HighlightEditCommand::undo() {
   document_.restore(before_, layer_before_);
+  if (cancel_) setObsolete(true);  // QUndoStack deletes it: nothing to redo
 }
 void HighlightEditCommand::redo() {
   document_.restore(after_, layer_after_);

@@ -24,12 +24,16 @@ class HighlightEditCommand : public QUndoCommand {
   void redo() override;
   int id() const override { return kId; }
   bool mergeWith(const QUndoCommand* other) override;
+  std::uint64_t interaction() const { return interaction_; }
+  // The next undo restores the document before and leaves the stack (a cancelled drag).
+  void cancel_on_undo() { cancel_ = true; }
 
  private:
   StudioDocument& document_;
   HighlightDocument before_, after_;
   int layer_before_, layer_after_;
   std::uint64_t interaction_;
+  bool cancel_ = false;
 };
 
 class TextureEditCommand : public QUndoCommand {

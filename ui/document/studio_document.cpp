@@ -184,6 +184,30 @@ void StudioDocument::set_shown_maxima(std::function<std::optional<SurfacePoint>(
 
 void StudioDocument::begin_interaction() {
   interaction_ = next_interaction_++;
+  interaction_index_ = undo_.index();
+  interaction_unkeyed_ = unkeyed_;
+  interaction_unkeyed_values_ = unkeyed_values_;
+}
+
+void StudioDocument::cancel_interaction() {
+  const std::uint64_t serial = interaction_;
+  interaction_ = 0;
+  if (serial == 0) return;
+  // The interaction's edits merged into one command, the last one pushed.
+  if (undo_.index() > interaction_index_) {
+    const auto* last = dynamic_cast<const HighlightEditCommand*>(undo_.command(undo_.index() - 1));
+    if (last && last->interaction() == serial) {
+      // The stack hands out its commands as const; this one is ours to retire.
+      const_cast<HighlightEditCommand*>(last)->cancel_on_undo();
+      keep_unkeyed_ = true;
+      undo_.undo();
+      keep_unkeyed_ = false;
+    }
+  }
+  unkeyed_ = std::move(interaction_unkeyed_);
+  unkeyed_values_ = std::move(interaction_unkeyed_values_);
+  refresh_shown();
+  Q_EMIT changed();
 }
 void StudioDocument::end_interaction() {
   interaction_ = 0;

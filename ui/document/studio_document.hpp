@@ -78,8 +78,14 @@ class StudioDocument : public QObject {
   // every unanchored projected layer to the maximum it shows, in the same undo step, so that it
   // keeps showing it whatever the edit changes (the choice is document state, not history).
   void set_shown_maxima(std::function<std::optional<SurfacePoint>(int layer)> shown);
+  std::optional<SurfacePoint> shown_maximum(int layer) const {
+    return shown_ ? shown_(layer) : std::nullopt;
+  }
   void begin_interaction();
   void end_interaction();
+  // Takes back every edit since begin_interaction() (and the changes since the key it made), as
+  // if the interaction never happened: Esc during a drag.
+  void cancel_interaction();
   bool interacting() const { return interaction_ != 0; }
 
   // The texture of a layer, replaced in place by painting: records the before and after images.
@@ -127,6 +133,9 @@ class StudioDocument : public QObject {
   std::function<std::optional<SurfacePoint>(int layer)> shown_;
   int current_layer_ = -1;
   std::uint64_t interaction_ = 0;
+  int interaction_index_ = 0;  // the undo index when the interaction began
+  std::vector<ChannelId> interaction_unkeyed_;
+  HighlightDocument interaction_unkeyed_values_;
   std::uint64_t next_interaction_ = 1;
   bool last_modified_ = false;
 };

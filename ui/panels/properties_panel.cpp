@@ -98,6 +98,16 @@ PropertiesPanel::PropertiesPanel(StudioDocument& document, QWidget* parent)
 
   projector_ = new QGroupBox(tr("Projector"), body_);
   new QFormLayout(projector_);
+  anchor_mode_ = new QComboBox(projector_);
+  anchor_mode_->setObjectName("anchor_mode");
+  anchor_mode_->addItem(tr("Follows the light"));
+  anchor_mode_->addItem(tr("Pinned to the surface"));
+  anchor_mode_->setToolTip(
+      tr("Follows the light: the highlight sits at the brightest point nearest its anchor and "
+         "moves with the light. Pinned: it stays on the surface point where it is now; dragging "
+         "moves the point (keyed with I or auto-key)."));
+  static_cast<QFormLayout*>(projector_->layout())->addRow(tr("Anchor"), anchor_mode_);
+  mark_channel(anchor_mode_, "pin");
   add_field(
       projector_, "translate_u", tr("Move U"), -4, 4, 0.01, 3, tr("Move Highlight"),
       [](const HighlightLayer& l) { return l.offsets.translate_u; },
@@ -159,6 +169,17 @@ PropertiesPanel::PropertiesPanel(StudioDocument& document, QWidget* parent)
     const auto m = index == 0 ? HighlightMethod::ProjectedTexture : HighlightMethod::HalfwayVector;
     document_.edit_layer(document_.current_layer(), tr("Change Method"),
                          [m](HighlightLayer& l) { l.method = m; });
+  });
+  connect(anchor_mode_, &QComboBox::activated, this, [this](int index) {
+    const int layer = document_.current_layer();
+    const AnchorMode mode = index == 1 ? AnchorMode::Surface : AnchorMode::Maximum;
+    // Pinned where it shows now (the maximum it follows), so that nothing jumps.
+    const std::optional<SurfacePoint> here = document_.shown_maximum(layer);
+    document_.edit_layer(layer, index == 1 ? tr("Pin Highlight") : tr("Follow the Light"),
+                         [&](HighlightLayer& l) {
+                           l.anchor_mode = mode;
+                           if (mode == AnchorMode::Surface && here) l.anchor = here;
+                         });
   });
   connect(texture_, &QComboBox::activated, this,
           [this](int index) { set_texture(texture_->itemData(index).toString().toStdString()); });
@@ -237,7 +258,12 @@ void PropertiesPanel::refresh() {
   }
   color_->setStyleSheet(key_state_style(key_state(document_, ChannelId::color(l->id)))
                             .replace("QAbstractSpinBox", "QToolButton"));
-  const QSignalBlocker a(method_), b(texture_), c(blend_);
+  const QSignalBlocker a(method_), b(texture_), c(blend_), e(anchor_mode_);
+  anchor_mode_->setCurrentIndex(l->anchor_mode == AnchorMode::Surface ? 1 : 0);
+  anchor_mode_->setStyleSheet(l->anchor_mode == AnchorMode::Surface
+                                  ? key_state_style(key_state(document_, ChannelId::pin(l->id)))
+                                        .replace("QAbstractSpinBox", "QComboBox")
+                                  : QString());
   method_->setCurrentIndex(l->method == HighlightMethod::ProjectedTexture ? 0 : 1);
   int index = texture_->findData(QString::fromStdString(l->texture));
   if (index < 0) {

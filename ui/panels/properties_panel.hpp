@@ -54,7 +54,7 @@ class PropertiesPanel : public QWidget {
   std::vector<Binding> bindings_;
   QLabel* empty_;
   QWidget* body_;
-  QComboBox *method_, *texture_, *blend_;
+  QComboBox *method_, *texture_, *blend_, *anchor_mode_;
   ColorButton* color_;
   QLabel* region_;
   QGroupBox *projector_, *halfway_;

@@ -36,6 +36,9 @@ std::optional<ChannelId> channel_of_mark(const StudioDocument& document, const Q
   const HighlightLayer* l = document.layer(document.current_layer());
   if (!l || mark.isEmpty()) return std::nullopt;
   if (mark == "color") return ChannelId::color(l->id);
+  if (mark == "pin")
+    return l->anchor_mode == AnchorMode::Surface ? std::optional(ChannelId::pin(l->id))
+                                                 : std::nullopt;
   if (const auto c = parse_layer_channel(mark.toStdString())) return ChannelId::of_layer(l->id, *c);
   return std::nullopt;
 }
@@ -82,6 +85,7 @@ std::vector<ChannelId> channels_to_key(const StudioDocument& document, const QWi
       const bool halfway = c.channel >= LayerChannel::HalfwayTranslateU;
       if (projected ? offset : halfway) add(ChannelId::of_layer(l->id, c.channel));
     }
+    if (projected && l->anchor_mode == AnchorMode::Surface) add(ChannelId::pin(l->id));
   }
   return out;
 }

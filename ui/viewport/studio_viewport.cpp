@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <glm/geometric.hpp>
@@ -10,9 +11,15 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "glint/geometry/closest_point.hpp"
 #include "glint/geometry/mesh_report.hpp"
 
 #include "document/studio_document.hpp"
+#include "viewport/tools/camera_drag.hpp"
+#include "viewport/tools/light_drag.hpp"
+#include "viewport/tools/projector_drag.hpp"
+#include "viewport/tools/region_stroke.hpp"
+#include "viewport/tools/texture_stroke.hpp"
 
 namespace glint::ui {
 
@@ -211,209 +218,73 @@ void StudioViewport::update_overlay() {
 void StudioViewport::leaveEvent(QEvent* event) {
   VtkViewport::leaveEvent(event);
   overlay_state_.brush.reset();
-  if (drag_ == Drag::None) overlay_state_.hot = GizmoPart::None;
+  if (!interaction_) overlay_state_.hot = GizmoPart::None;
   overlay_->set_state(overlay_state_);
 }
 
 void StudioViewport::mousePressEvent(QMouseEvent* event) {
-  const QPointF p = event->position();
-  press_pos_ = last_pos_ = p;
-  if (drag_ != Drag::None || !document_.has_model()) return;
-  const Qt::KeyboardModifiers mods = event->modifiers();
-  const bool alt = mods & Qt::AltModifier;
-  const glm::vec2 q(p.x(), p.y());
+  if (interaction_ || !document_.has_model()) return;
+  setFocus(Qt::MouseFocusReason);  // Esc reaches the view while it drags
+  interaction_ = start_interaction(event->position(), event->button(), event->modifiers());
+  if (interaction_) {
+    interaction_->overlay(overlay_state_);
+    overlay_->set_state(overlay_state_);
+  }
+}
 
-  if (event->button() == Qt::MiddleButton) {
-    drag_ = (mods & (Qt::ShiftModifier | Qt::AltModifier)) ? Drag::Pan
-            : (mods & Qt::ControlModifier)                 ? Drag::Zoom
-                                                           : Drag::Orbit;
-    return;
-  }
-  if (event->button() == Qt::RightButton) {
-    drag_ = Drag::Zoom;
-    return;
-  }
-  if (event->button() != Qt::LeftButton) return;
-  if (alt) {
-    drag_ = Drag::Orbit;
-    return;
-  }
-  if (overlay_state_.show_light && over_gizmo(overlay_state_.light, q)) {
-    start_edit_drag(Drag::Light, p);
-    continue_edit_drag(p, mods);
-    return;
-  }
+std::unique_ptr<Interaction> StudioViewport::start_interaction(const QPointF& p,
+                                                               Qt::MouseButton button,
+                                                               Qt::KeyboardModifiers mods) {
+  using Camera = CameraDrag::Kind;
+  using Kind = ProjectorDrag::Kind;
+  const glm::vec2 q(p.x(), p.y());
+  if (button == Qt::MiddleButton)
+    return std::make_unique<CameraDrag>(*this,
+                                        (mods & (Qt::ShiftModifier | Qt::AltModifier)) ? Camera::Pan
+                                        : (mods & Qt::ControlModifier) ? Camera::Zoom
+                                                                       : Camera::Orbit,
+                                        p);
+  if (button == Qt::RightButton) return std::make_unique<CameraDrag>(*this, Camera::Zoom, p);
+  if (button != Qt::LeftButton) return nullptr;
+  if (mods & Qt::AltModifier) return std::make_unique<CameraDrag>(*this, Camera::Orbit, p);
+  if (overlay_state_.show_light && over_gizmo(overlay_state_.light, q))
+    return std::make_unique<LightDrag>(*this, p, mods);
   switch (tool_) {
     case Tool::PickRegion:
       pick_region_at(p);
-      return;
+      return nullptr;
     case Tool::PaintRegion:
-      if (pick(p)) {
-        start_edit_drag(Drag::PaintRegion, p);
-        paint_region_at(p, brush_.erase || (mods & Qt::ControlModifier));
-        return;
-      }
+      if (pick(p)) return std::make_unique<RegionStroke>(*this, p, mods);
       break;
     case Tool::PaintTexture:
-      if (pick(p) && current_projected_layer(nullptr)) {
-        start_edit_drag(Drag::PaintTexture, p);
-        paint_texture_at(p);
-        return;
-      }
+      if (pick(p) && current_projected_layer(nullptr))
+        return std::make_unique<TextureStroke>(*this, p);
       break;
     default: {
       const GizmoPart part =
           overlay_state_.projector ? hit_test(*overlay_state_.projector, q) : GizmoPart::None;
-      Drag drag = Drag::None;
       switch (part) {
         case GizmoPart::Body:
-          drag = (mods & Qt::ControlModifier) || tool_ == Tool::Rotate ? Drag::Rotate
-                 : tool_ == Tool::Scale                                ? Drag::ScaleUniform
-                                                                       : Drag::Translate;
-          break;
+          return std::make_unique<ProjectorDrag>(
+              *this,
+              (mods & Qt::ControlModifier) || tool_ == Tool::Rotate ? Kind::Rotate
+              : tool_ == Tool::Scale                                ? Kind::ScaleUniform
+                                                                    : Kind::Translate,
+              part, p);
         case GizmoPart::Ring:
-          drag = Drag::Rotate;
-          break;
+          return std::make_unique<ProjectorDrag>(*this, Kind::Rotate, part, p);
         case GizmoPart::ScaleU:
-          drag = Drag::ScaleU;
-          break;
+          return std::make_unique<ProjectorDrag>(*this, Kind::ScaleU, part, p);
         case GizmoPart::ScaleV:
-          drag = Drag::ScaleV;
-          break;
+          return std::make_unique<ProjectorDrag>(*this, Kind::ScaleV, part, p);
         case GizmoPart::ScaleUniform:
-          drag = Drag::ScaleUniform;
-          break;
+          return std::make_unique<ProjectorDrag>(*this, Kind::ScaleUniform, part, p);
         case GizmoPart::None:
           break;
       }
-      if (drag != Drag::None) {
-        overlay_state_.hot = part;
-        start_edit_drag(drag, p);
-        return;
-      }
     }
   }
-  drag_ = Drag::Orbit;
-}
-
-void StudioViewport::start_edit_drag(Drag drag, const QPointF& p) {
-  drag_ = drag;
-  drag_layer_ = document_.current_layer();
-  document_.begin_interaction();
-  const SolvedLayer* solved = nullptr;
-  if (current_projected_layer(&solved)) {
-    drag_automatic_ = solved->automatic;
-    drag_frame_ = solved->frame;
-    drag_offsets_ = document_.layer(drag_layer_)->offsets;
-    const std::optional<SurfaceHit> hit = pick(p);
-    const Ray ray = cursor_ray(p);
-    const float denom = glm::dot(ray.direction, drag_frame_.look);
-    drag_point_ =
-        hit ? hit->position
-            : (std::abs(denom) > 1e-8f
-                   ? ray.origin
-                         + ray.direction
-                               * (glm::dot(drag_frame_.center - ray.origin, drag_frame_.look)
-                                  / denom)
-                   : drag_frame_.center);
-    const ProjectorGizmo& g =
-        overlay_state_.projector ? *overlay_state_.projector : ProjectorGizmo{};
-    drag_angle_ = screen_angle(g.center, {float(p.x()), float(p.y())});
-  }
-  if (drag == Drag::PaintRegion) stroke_faces_.clear();
-}
-
-void StudioViewport::continue_edit_drag(const QPointF& p, Qt::KeyboardModifiers mods) {
-  const glm::vec2 q(p.x(), p.y());
-  const int layer = drag_layer_;
-  switch (drag_) {
-    case Drag::Light: {
-      const glm::vec3 l =
-          light_from_cursor(overlay_state_.light, camera_axes(), q, mods & Qt::ControlModifier);
-      document_.edit(tr("Move Light"), [&](HighlightDocument& d) { d.light.vector = l; });
-      overlay_state_.light_hot = true;
-      return;
-    }
-    case Drag::Translate: {
-      // Where the cursor's ray meets the surface (or, off the model, the projector's plane).
-      glm::vec3 target;
-      if (const std::optional<SurfaceHit> hit = pick(p)) {
-        target = hit->position;
-      } else {
-        const Ray ray = cursor_ray(p);
-        const float denom = glm::dot(ray.direction, drag_frame_.look);
-        if (std::abs(denom) < 1e-8f) return;
-        target =
-            ray.origin
-            + ray.direction * (glm::dot(drag_frame_.center - ray.origin, drag_frame_.look) / denom);
-      }
-      const glm::vec3 delta = target - drag_point_;
-      ProjectorOffsets o = drag_offsets_;
-      o.translate_u += glm::dot(delta, drag_automatic_.right) / drag_automatic_.size.x;
-      o.translate_v += glm::dot(delta, drag_automatic_.up) / drag_automatic_.size.y;
-      document_.edit_layer(layer, tr("Move Highlight"), [&](HighlightLayer& l) {
-        l.offsets.translate_u = o.translate_u;
-        l.offsets.translate_v = o.translate_v;
-      });
-      return;
-    }
-    case Drag::Rotate: {
-      if (!overlay_state_.projector) return;
-      const ProjectorGizmo& g = *overlay_state_.projector;
-      float turn = screen_angle(g.center, q) - drag_angle_;
-      turn = std::remainder(turn, 2.f * float(M_PI));
-      float rotation = drag_offsets_.rotation + g.orientation * turn;
-      if (mods & Qt::ShiftModifier) {  // 15° steps
-        const float step = float(M_PI) / 12.f;
-        rotation = std::round(rotation / step) * step;
-      }
-      rotation = std::remainder(rotation, 2.f * float(M_PI));
-      document_.edit_layer(layer, tr("Rotate Highlight"),
-                           [&](HighlightLayer& l) { l.offsets.rotation = rotation; });
-      return;
-    }
-    case Drag::ScaleU:
-    case Drag::ScaleV:
-    case Drag::ScaleUniform: {
-      // The same handles as at the press: measure along the axis as it was drawn then.
-      const ProjectorGizmo g =
-          make_projector_gizmo(drag_frame_, [this](const glm::vec3& w) { return to_screen(w); });
-      const glm::vec2 p0(press_pos_.x(), press_pos_.y());
-      const auto ratio_along = [&](const glm::vec2& handle) {
-        const glm::vec2 axis = handle - g.center;
-        const float len2 = glm::dot(axis, axis);
-        if (len2 < 1e-6f) return 1.f;
-        const float now = glm::dot(q - g.center, axis) / len2;
-        const float then = glm::dot(p0 - g.center, axis) / len2;
-        return std::abs(then) < 1e-4f ? 1.f : now / then;
-      };
-      ProjectorOffsets o = drag_offsets_;
-      const float lo = 0.05f, hi = 20.f;
-      if (drag_ == Drag::ScaleU)
-        o.scale_u = std::clamp(o.scale_u * ratio_along(g.handle_u), lo, hi);
-      if (drag_ == Drag::ScaleV)
-        o.scale_v = std::clamp(o.scale_v * ratio_along(g.handle_v), lo, hi);
-      if (drag_ == Drag::ScaleUniform) {
-        const float then = glm::length(p0 - g.center), now = glm::length(q - g.center);
-        const float r = then < 1.f ? 1.f : now / then;
-        o.scale_u = std::clamp(o.scale_u * r, lo, hi);
-        o.scale_v = std::clamp(o.scale_v * r, lo, hi);
-      }
-      document_.edit_layer(layer, tr("Scale Highlight"), [&](HighlightLayer& l) {
-        l.offsets.scale_u = o.scale_u;
-        l.offsets.scale_v = o.scale_v;
-      });
-      return;
-    }
-    case Drag::PaintRegion:
-      paint_region_at(p, brush_.erase || (mods & Qt::ControlModifier));
-      return;
-    case Drag::PaintTexture:
-      paint_texture_at(p);
-      return;
-    default:
-      return;
-  }
+  return std::make_unique<CameraDrag>(*this, Camera::Orbit, p);
 }
 
 void StudioViewport::pick_region_at(const QPointF& p) {
@@ -435,74 +306,27 @@ void StudioViewport::pick_region_at(const QPointF& p) {
                             .arg(document_.surface().topology().component_count));
 }
 
-void StudioViewport::paint_region_at(const QPointF& p, bool erase) {
-  const std::optional<SurfaceHit> hit = pick(p);
-  if (!hit || !document_.layer(drag_layer_)) return;
-  const float radius = brush_.radius * world_per_pixel(hit->position);
-  const std::vector<Index> faces =
-      faces_under_brush(document_.surface(), hit->face, hit->position, radius);
-  document_.edit_layer(
-      drag_layer_, erase ? tr("Erase Region") : tr("Paint Region"), [&](HighlightLayer& l) {
-        std::vector<std::uint32_t> current = l.region.kind == LayerRegion::Kind::Faces
-                                                 ? l.region.faces
-                                                 : std::vector<std::uint32_t>{};
-        std::vector<std::uint32_t> out;
-        if (erase)
-          std::set_difference(current.begin(), current.end(), faces.begin(), faces.end(),
-                              std::back_inserter(out));
-        else
-          std::set_union(current.begin(), current.end(), faces.begin(), faces.end(),
-                         std::back_inserter(out));
-        l.region = LayerRegion{};
-        if (!out.empty()) {
-          l.region.kind = LayerRegion::Kind::Faces;
-          l.region.faces = std::move(out);
-        }
-        if (!erase) l.anchor = SurfacePoint{hit->face, hit->alpha, hit->beta};
-      });
-}
-
-void StudioViewport::paint_texture_at(const QPointF& p) {
-  const std::optional<SurfaceHit> hit = pick(p);
-  const SolvedLayer* solved = nullptr;
-  if (!hit || !current_projected_layer(&solved)) return;
-  if (!stroke_) {
-    stroke_texture_ = document_.make_layer_texture_editable(drag_layer_);
-    Image* image = document_.textures().editable(stroke_texture_);
-    if (!image) return;
-    stroke_ = std::make_unique<BrushStroke>(*image, brush_);
+void StudioViewport::end_interaction(bool cancelled) {
+  if (!interaction_) return;
+  std::unique_ptr<Interaction> done = std::move(interaction_);
+  if (cancelled) {
+    done->cancel();
+    Q_EMIT status_message(tr("%1 cancelled").arg(done->name()));
+  } else {
+    done->release();
   }
-  Image* image = document_.textures().editable(stroke_texture_);
-  if (!image) return;
-  const ProjectorFrame& f = solved->frame;
-  const glm::vec2 uv = projective_texcoord(f, hit->position);
-  const float radius_world = brush_.radius * world_per_pixel(hit->position);
-  const glm::vec2 pixel(uv.x * float(image->width), (1.f - uv.y) * float(image->height));
-  const glm::vec2 radius(radius_world / f.size.x * float(image->width),
-                         radius_world / f.size.y * float(image->height));
-  stroke_->to(pixel, radius);
-  document_.textures().touched(stroke_texture_);
-  document_.notify_texture_changed(stroke_texture_);
-}
-
-void StudioViewport::finish_drag() {
-  if (drag_ == Drag::PaintTexture && stroke_) {
-    if (stroke_->changed())
-      document_.record_texture_edit(stroke_texture_, stroke_->before(), tr("Paint on Model"));
-    stroke_.reset();
-  }
-  if (drag_ != Drag::Orbit && drag_ != Drag::Pan && drag_ != Drag::Zoom && drag_ != Drag::None)
-    document_.end_interaction();
-  drag_ = Drag::None;
+  done.reset();
   overlay_state_.light_hot = false;
   overlay_state_.hot = GizmoPart::None;
   update_overlay();
 }
 
+void StudioViewport::cancel_interaction() {
+  end_interaction(true);
+}
+
 void StudioViewport::mouseMoveEvent(QMouseEvent* event) {
   const QPointF p = event->position();
-  const QPointF d = p - last_pos_;
-  last_pos_ = p;
   const glm::vec2 q(p.x(), p.y());
   const bool brush_tool = tool_ == Tool::PaintRegion || tool_ == Tool::PaintTexture;
   if (brush_tool) {
@@ -511,43 +335,46 @@ void StudioViewport::mouseMoveEvent(QMouseEvent* event) {
     overlay_state_.brush_erase =
         tool_ == Tool::PaintRegion && (brush_.erase || (event->modifiers() & Qt::ControlModifier));
   }
-  switch (drag_) {
-    case Drag::None: {
-      GizmoPart hot =
-          overlay_state_.projector ? hit_test(*overlay_state_.projector, q) : GizmoPart::None;
-      if (brush_tool) hot = GizmoPart::None;
-      const bool light_hot = overlay_state_.show_light && over_gizmo(overlay_state_.light, q);
-      if (hot != overlay_state_.hot || light_hot != overlay_state_.light_hot || brush_tool) {
-        overlay_state_.hot = hot;
-        overlay_state_.light_hot = light_hot;
-        overlay_->set_state(overlay_state_);
-      }
-      if (!brush_tool && tool_ != Tool::PickRegion)
-        setCursor(hot == GizmoPart::Body   ? Qt::SizeAllCursor
-                  : hot == GizmoPart::None ? Qt::ArrowCursor
-                                           : Qt::CrossCursor);
-      return;
-    }
-    case Drag::Orbit:
-      orbit_camera(camera(), -d.x() * 0.4, d.y() * 0.4, {0.f, 1.f, 0.f});
-      camera_moved();
-      return;
-    case Drag::Pan:
-      pan_camera(camera(), d.x(), -d.y(), std::max(1, height()));
-      camera_moved();
-      return;
-    case Drag::Zoom:
-      zoom_camera(camera(), std::pow(1.005, -d.y() + d.x()));
-      camera_moved();
-      return;
-    default:
-      if (brush_tool) overlay_->set_state(overlay_state_);
-      continue_edit_drag(p, event->modifiers());
+  if (interaction_) {
+    if (brush_tool) overlay_->set_state(overlay_state_);
+    interaction_->move(p, event->modifiers());
+    return;
   }
+  GizmoPart hot =
+      overlay_state_.projector ? hit_test(*overlay_state_.projector, q) : GizmoPart::None;
+  if (brush_tool) hot = GizmoPart::None;
+  const bool light_hot = overlay_state_.show_light && over_gizmo(overlay_state_.light, q);
+  if (hot != overlay_state_.hot || light_hot != overlay_state_.light_hot || brush_tool) {
+    overlay_state_.hot = hot;
+    overlay_state_.light_hot = light_hot;
+    overlay_->set_state(overlay_state_);
+  }
+  if (!brush_tool && tool_ != Tool::PickRegion)
+    setCursor(hot == GizmoPart::Body   ? Qt::SizeAllCursor
+              : hot == GizmoPart::None ? Qt::ArrowCursor
+                                       : Qt::CrossCursor);
 }
 
 void StudioViewport::mouseReleaseEvent(QMouseEvent*) {
-  finish_drag();
+  end_interaction(false);
+}
+
+bool StudioViewport::event(QEvent* event) {
+  // While a drag runs, Esc is the view's (it cancels the drag), not a window shortcut's.
+  if (event->type() == QEvent::ShortcutOverride && interaction_
+      && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
+    event->accept();
+    return true;
+  }
+  return VtkViewport::event(event);
+}
+
+void StudioViewport::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_Escape && interaction_) {
+    cancel_interaction();
+    return;
+  }
+  VtkViewport::keyPressEvent(event);
 }
 
 void StudioViewport::refresh_brush() {

@@ -22,6 +22,7 @@
 #include "painter/brush.hpp"
 #include "viewport/projector_gizmo.hpp"
 #include "viewport/region_overlay.hpp"
+#include "viewport/tools/interaction.hpp"
 #include "viewport/viewport_overlay.hpp"
 #include "viewport/vtk_viewport.hpp"
 
@@ -74,6 +75,17 @@ class StudioViewport : public VtkViewport {
   // The brush circle at its current size (after [ or ], or the painter's Size field).
   void refresh_brush();
 
+  // For the interactions (tools/): the document, the brush, the view's axes and scale, and the
+  // current layer's solved projector when it is a projected layer.
+  StudioDocument& document() { return document_; }
+  const BrushSettings& brush() const { return brush_; }
+  CameraAxes camera_axes() const;
+  float world_per_pixel(const glm::vec3& at) const;
+  bool current_projected_layer(const SolvedLayer** solved) const;
+  bool interacting() const { return interaction_ != nullptr; }
+  // Esc: the gesture under way is cancelled and what it changed put back.
+  void cancel_interaction();
+
  Q_SIGNALS:
   void camera_changed();
   void status_message(const QString& message);
@@ -86,34 +98,17 @@ class StudioViewport : public VtkViewport {
   void wheelEvent(QWheelEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
   void leaveEvent(QEvent* event) override;
+  bool event(QEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
 
  private:
-  enum class Drag {
-    None,
-    Orbit,
-    Pan,
-    Zoom,
-    Translate,
-    Rotate,
-    ScaleU,
-    ScaleV,
-    ScaleUniform,
-    Light,
-    PaintRegion,
-    PaintTexture
-  };
+  std::unique_ptr<Interaction> start_interaction(const QPointF& p, Qt::MouseButton button,
+                                                 Qt::KeyboardModifiers modifiers);
+  void end_interaction(bool cancelled);
   void after_frame();
   void update_overlay();
   void update_region();
-  CameraAxes camera_axes() const;
-  float world_per_pixel(const glm::vec3& at) const;
-  bool current_projected_layer(const SolvedLayer** solved) const;
-  void start_edit_drag(Drag drag, const QPointF& p);
-  void continue_edit_drag(const QPointF& p, Qt::KeyboardModifiers modifiers);
-  void paint_region_at(const QPointF& p, bool erase);
-  void paint_texture_at(const QPointF& p);
   void pick_region_at(const QPointF& p);
-  void finish_drag();
 
   StudioDocument& document_;
   BrushSettings& brush_;
@@ -124,17 +119,8 @@ class StudioViewport : public VtkViewport {
   Tool tool_ = Tool::Move;
   bool gizmos_visible_ = true;
 
-  Drag drag_ = Drag::None;
-  QPointF press_pos_, last_pos_;
-  // Highlight drags: the state when the drag began.
-  ProjectorFrame drag_automatic_, drag_frame_;
-  ProjectorOffsets drag_offsets_;
-  glm::vec3 drag_point_{0.f};
-  float drag_angle_ = 0.f;
-  int drag_layer_ = -1;
-  std::unique_ptr<BrushStroke> stroke_;
-  std::string stroke_texture_;
-  std::vector<Index> stroke_faces_;
+  // The gesture under way (tools/interaction.hpp), from press to release or Esc.
+  std::unique_ptr<Interaction> interaction_;
 };
 
 }  // namespace glint::ui

@@ -21,6 +21,19 @@ void evaluate_layer(const HighlightLayer& keyed, double frame, HighlightLayer& l
     layer.color = glm::vec3(
         glm::clamp(evaluate_components(keys.color, frame, glm::dvec3(layer.color)), 0.0, 1.0));
   layer.visible = evaluate_stepped(keys.visible, frame, keyed.visible);
+  if (!keys.pin.empty()) {
+    // The earlier key's point and the way to the next one; the solver blends their positions on
+    // the mesh (a surface path needs the surface).
+    const TrackPosition at = locate(keys.pin, frame);
+    layer.anchor = keys.pin[at.key].value;
+    layer.pin_segment.reset();
+    if (at.between) {
+      const Key<SurfacePoint>& k = keys.pin[at.key];
+      const Interpolation how =
+          k.interpolation == Interpolation::Smooth ? Interpolation::Ease : k.interpolation;
+      layer.pin_segment = PinSegment{keys.pin[at.key + 1].value, float(eased(how, at.t))};
+    }
+  }
   if (!keys.texture.empty()) layer.texture = evaluate_stepped(keys.texture, frame, keyed.texture);
 }
 

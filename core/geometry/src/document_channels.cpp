@@ -96,7 +96,7 @@ bool LayerKeys::empty() const {
 }
 
 std::size_t LayerKeys::count() const {
-  std::size_t n = color.size() + visible.size() + texture.size();
+  std::size_t n = color.size() + visible.size() + texture.size() + pin.size();
   for (const Track<double>& t : channels)
     n += t.size();
   return n;

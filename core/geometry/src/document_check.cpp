@@ -30,6 +30,14 @@ std::vector<DocumentWarning> check_document_fits_model(const HighlightDocument& 
       warnings.push_back({layer + "/anchor/face",
                           "face " + std::to_string(l.anchor->face) + " is beyond the model's "
                               + std::to_string(face_count) + "; the anchor is ignored"});
+    for (std::size_t k = 0; k < l.keys.pin.size(); ++k)
+      if (l.keys.pin[k].value.face >= face_count) {
+        warnings.push_back({layer + "/keys/pin/" + std::to_string(k) + "/value/face",
+                            "face " + std::to_string(l.keys.pin[k].value.face)
+                                + " is beyond the model's " + std::to_string(face_count)
+                                + "; the layer shows nothing while it is pinned there"});
+        break;  // one warning per layer names the first
+      }
   }
   return warnings;
 }

@@ -38,6 +38,9 @@ bool visit_track(Document& d, const ChannelId& c, F&& f) {
     case Kind::Texture:
       f(layer->keys.texture);
       break;
+    case Kind::Pin:
+      f(layer->keys.pin);
+      break;
     default:
       break;
   }
@@ -60,6 +63,8 @@ T value_in(const HighlightDocument& d, const ChannelId& c) {
       return l->visible;
     else if constexpr (std::is_same_v<T, std::string>)
       return l->texture;
+    else if constexpr (std::is_same_v<T, SurfacePoint>)
+      return l->anchor.value_or(SurfacePoint{});
     else
       return channel_info(c.channel).to_file(channel_value(*l, c.channel));
   }
@@ -86,6 +91,8 @@ std::string channel_label(const HighlightDocument& document, const ChannelId& c)
       return layer + " · Visible";
     case Kind::Texture:
       return layer + " · Texture";
+    case Kind::Pin:
+      return layer + " · Surface point";
     default:
       return layer;
   }
@@ -98,6 +105,7 @@ std::vector<ChannelId> layer_channel_ids(const HighlightLayer& layer) {
   out.push_back(ChannelId::color(layer.id));
   out.push_back(ChannelId::visible(layer.id));
   out.push_back(ChannelId::texture(layer.id));
+  if (layer.anchor_mode == AnchorMode::Surface) out.push_back(ChannelId::pin(layer.id));
   return out;
 }
 
@@ -150,6 +158,8 @@ bool same_value(const HighlightDocument& a, const HighlightDocument& b, const Ch
       return la->visible == lb->visible;
     case Kind::Texture:
       return la->texture == lb->texture;
+    case Kind::Pin:
+      return la->anchor == lb->anchor;
     default:
       return true;
   }
@@ -180,6 +190,9 @@ void copy_value(const HighlightDocument& from, HighlightDocument& to, const Chan
     case Kind::Texture:
       target->texture = source->texture;
       break;
+    case Kind::Pin:
+      target->anchor = source->anchor;
+      break;
     default:
       break;
   }
@@ -190,6 +203,7 @@ void insert_key(HighlightDocument& keyed, const ChannelId& channel, int frame,
   if (channel.kind != Kind::Light && channel.kind != Kind::Camera
       && !find_layer(values, channel.layer))
     return;
+  if (channel.kind == Kind::Pin && !find_layer(values, channel.layer)->anchor) return;
   visit_track(keyed, channel, [&](auto& track) {
     using T = ValueOf<std::remove_reference_t<decltype(track)>>;
     Interpolation interpolation = Interpolation::Smooth;
@@ -254,9 +268,14 @@ FrameEdit apply_frame_edit(const HighlightDocument& keyed, const HighlightDocume
   HighlightDocument& d = out.document;
   d.light_keys = keyed.light_keys;
   d.camera_keys = keyed.camera_keys;
-  for (HighlightLayer& layer : d.layers)
+  for (HighlightLayer& layer : d.layers) {
+    layer.pin_segment.reset();  // the still document's, never the keyed one's
     if (const HighlightLayer* before = layer.id ? find_layer(keyed, layer.id) : nullptr)
       layer.keys = before->keys;
+    // Pin keys belong to a layer pinned to the surface: one that follows the maximum again
+    // drops them (undo brings them back).
+    if (layer.anchor_mode != AnchorMode::Surface) layer.keys.pin.clear();
+  }
   for (const ChannelId& c : all_channels(d)) {
     // A layer the edit added starts with its values as they are and no keys.
     if (c.kind != Kind::Light && c.kind != Kind::Camera && !find_layer(shown, c.layer)) continue;

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "glint/geometry/closest_point.hpp"
 #include "glint/geometry/mesh_report.hpp"
 
 namespace glint {
@@ -71,6 +72,35 @@ double HighlightSolver::projector_radius(const HighlightDocument& d) const {
   return d.projector_radius > 0 ? d.projector_radius : 0.05 * diagonal_;
 }
 
+std::optional<IntensityMaximum> HighlightSolver::pinned_point(const HighlightLayer& layer,
+                                                              const Illumination& lit) const {
+  if (!layer.anchor) return std::nullopt;
+  const std::optional<glm::dvec3> from = position_of(*layer.anchor);
+  if (!from) return std::nullopt;
+  SurfacePoint at = *layer.anchor;
+  if (layer.pin_segment && layer.pin_segment->progress > 0) {
+    // Between two keys: the surface point nearest the blend of their positions.
+    if (const std::optional<glm::dvec3> to = position_of(layer.pin_segment->to))
+      at = closest_surface_point(surface_.mesh(),
+                                 glm::mix(*from, *to, double(layer.pin_segment->progress)));
+  }
+  const TriangleMesh& m = surface_.mesh();
+  const glm::uvec3 t = m.triangles[at.face];
+  const Array<glm::vec3>& normals = surface_.vertex_normals();
+  const double a = at.alpha, b = at.beta;
+  IntensityMaximum out;
+  out.face = at.face;
+  out.alpha = a;
+  out.beta = b;
+  out.position = *position_of(at);
+  const glm::dvec3 n = (1 - a - b) * glm::dvec3(normals[t.x]) + a * glm::dvec3(normals[t.y])
+                       + b * glm::dvec3(normals[t.z]);
+  out.normal = glm::length(n) > 0 ? glm::normalize(n) : glm::dvec3(0, 0, 1);
+  out.halfway = glm::dvec3(halfway_vector(lit, glm::vec3(out.position)));
+  out.residual = glm::length(out.normal - out.halfway);
+  return out;
+}
+
 const Array<std::uint8_t>* HighlightSolver::mask_for(std::size_t layer, const LayerRegion& region) {
   if (region.kind == LayerRegion::Kind::Whole) return nullptr;
   if (mask_regions_.size() <= layer) {
@@ -101,14 +131,17 @@ const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& 
   const double radius = projector_radius(document);
   std::vector<LayerRegion> regions;
   std::vector<HighlightMethod> methods;
+  std::vector<bool> pinned;
   for (const HighlightLayer& l : document.layers) {
     regions.push_back(l.region);
     methods.push_back(l.method);
+    pinned.push_back(l.anchor_mode == AnchorMode::Surface);
   }
   stats_ = {};
   const bool same_search = searched_for_ && *searched_for_ == illumination
                            && regions == searched_regions_ && methods == searched_methods_
-                           && searched_sigma_ == document.sigma && searched_radius_ == radius;
+                           && pinned == searched_pinned_ && searched_sigma_ == document.sigma
+                           && searched_radius_ == radius;
   const bool same_anchors = anchors_.size() == n && [&] {
     for (std::size_t i = 0; i < n; ++i)
       if (!(anchors_[i] == document.layers[i].anchor)) return false;
@@ -118,7 +151,7 @@ const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& 
     const auto start = std::chrono::steady_clock::now();
     maxima_.assign(n, {});
     for (std::size_t i = 0; i < n; ++i) {
-      if (document.layers[i].method != HighlightMethod::ProjectedTexture) continue;
+      if (document.layers[i].method != HighlightMethod::ProjectedTexture || pinned[i]) continue;
       MaximaOptions options;
       options.face_mask = mask_for(i, document.layers[i].region);
       maxima_[i] = finder_.find(surface_, illumination, options);
@@ -131,6 +164,7 @@ const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& 
     searched_for_ = illumination;
     searched_regions_ = regions;
     searched_methods_ = methods;
+    searched_pinned_ = pinned;
     searched_sigma_ = document.sigma;
     searched_radius_ = radius;
     // Every candidate's footprint size, estimated; the frame itself is built for the chosen
@@ -168,6 +202,29 @@ const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& 
       anchors_[i] = document.layers[i].anchor;
   }
   solved_.resize(n);
+  // Layers pinned to the surface: their point, wherever the light is (no search; the frame is
+  // built again only when the point or the sizing moves).
+  pinned_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const HighlightLayer& l = document.layers[i];
+    if (!pinned[i] || l.method != HighlightMethod::ProjectedTexture) continue;
+    const std::optional<IntensityMaximum> m = pinned_point(l, illumination);
+    solved_[i] = {};
+    if (!m) continue;
+    Pinned& cache = pinned_[i];
+    const std::tuple<Index, double, double, double, double> key{m->face, m->alpha, m->beta,
+                                                                document.sigma, radius};
+    if (!cache.frame || cache.key != key) {
+      ProjectorOptions options;
+      options.sigma = document.sigma;
+      options.radius = radius;
+      cache.frame = builder_.build(*m, options);
+      cache.key = key;
+    }
+    solved_[i].found = true;
+    solved_[i].maximum = *m;
+    solved_[i].automatic = *cache.frame;
+  }
   for (std::size_t i = 0; i < n; ++i)
     if (solved_[i].found)
       solved_[i].frame = apply_offsets(solved_[i].automatic, document.layers[i].offsets);

@@ -103,7 +103,8 @@ TrackedFrame ShotSolver::step(const HighlightDocument& document, int frame,
     for (std::size_t i = 0; i < at.layers.size(); ++i) {
       const TrackedLayer& p = previous->layers[i];
       last[i] = p.solved.found ? &p.solved : (p.last_found ? &*p.last_found : nullptr);
-      if (!last[i]) continue;
+      // A layer pinned to the surface stays on its point; only its frame is tracked.
+      if (!last[i] || at.layers[i].anchor_mode == AnchorMode::Surface) continue;
       const IntensityMaximum& m = last[i]->maximum;
       at.layers[i].anchor = SurfacePoint{m.face, float(m.alpha), float(m.beta)};
     }
@@ -125,7 +126,8 @@ TrackedFrame ShotSolver::step(const HighlightDocument& document, int frame,
     t.solved.frame = apply_offsets(t.solved.automatic, at.layers[i].offsets);
     const glm::vec2 size = p->automatic.size;
     const double moved = glm::length(t.solved.maximum.position - p->maximum.position);
-    t.jumped = moved > 0.5 * double(std::max(size.x, size.y));
+    t.jumped = at.layers[i].anchor_mode == AnchorMode::Maximum
+               && moved > 0.5 * double(std::max(size.x, size.y));
   }
   return out;
 }

@@ -41,6 +41,10 @@ const char* to_string(BlendMode blend) {
   return "normal";
 }
 
+const char* to_string(AnchorMode mode) {
+  return mode == AnchorMode::Surface ? "surface" : "maximum";
+}
+
 std::filesystem::path sidecar_path_for(const std::filesystem::path& model) {
   return model.parent_path() / (model.filename().string() + ".glint.json");
 }
@@ -81,6 +85,10 @@ Json dvec(const glm::dvec3& v) {
   return Json::array({v.x, v.y, v.z});
 }
 
+Json surface_point_json(const SurfacePoint& p) {
+  return {{"face", p.face}, {"barycentric", pair(p.alpha, p.beta)}};
+}
+
 Json layer_keys_json(const LayerKeys& keys) {
   Json j = Json::object();
   for (const LayerChannelInfo& c : layer_channels())
@@ -94,6 +102,9 @@ Json layer_keys_json(const LayerKeys& keys) {
   if (!keys.texture.empty())
     j["texture"] =
         keys_json(keys.texture, [](Json& key, const std::string& v) { key["value"] = v; });
+  if (!keys.pin.empty())
+    j["pin"] = keys_json(
+        keys.pin, [](Json& key, const SurfacePoint& v) { key["value"] = surface_point_json(v); });
   return j;
 }
 
@@ -124,10 +135,12 @@ Json layer_json(const HighlightLayer& l) {
   }
   j["region"] = region;
   if (l.anchor)
-    j["anchor"] = {{"face", l.anchor->face},
-                   {"barycentric", pair(l.anchor->alpha, l.anchor->beta)}};
+    j["anchor"] = surface_point_json(*l.anchor);
   else
     j["anchor"] = nullptr;
+  // Written only when it is not the default, so that files of layers that follow the maximum
+  // read and write as before.
+  if (l.anchor_mode != AnchorMode::Maximum) j["anchor_mode"] = to_string(l.anchor_mode);
   j["offsets"] = {{"translate", pair(l.offsets.translate_u, l.offsets.translate_v)},
                   {"rotation_degrees", l.offsets.rotation * kDegrees},
                   {"scale", pair(l.offsets.scale_u, l.offsets.scale_v)}};
@@ -312,11 +325,20 @@ Track<T> read_track(const Field& keys, KeyContext& context, ReadValue read_value
   return track;
 }
 
+SurfacePoint read_surface_point(const Field& f) {
+  SurfacePoint p;
+  p.face = f["face"].index();
+  std::tie(p.alpha, p.beta) = f["barycentric"].two(0, 1);
+  if (double(p.alpha) + double(p.beta) > 1 + 1e-6)
+    f["barycentric"].fail("barycentric coordinates must not add up to more than 1");
+  return p;
+}
+
 std::string known_layer_channels() {
   std::string all;
   for (const LayerChannelInfo& c : layer_channels())
     all += std::string(c.name) + ", ";
-  return all + "color, visible, texture";
+  return all + "color, visible, texture, pin";
 }
 
 LayerKeys read_layer_keys(const Field& f, KeyContext& context) {
@@ -341,6 +363,9 @@ LayerKeys read_layer_keys(const Field& f, KeyContext& context) {
         const std::string id = texture.string(kSidecarMaxPath);
         return builtin_name(id) ? id : texture.relative_path();
       });
+    } else if (name == "pin") {
+      keys.pin = read_track<SurfacePoint>(
+          track, context, [](const Field& key) { return read_surface_point(key["value"]); });
     } else {
       track.fail("unknown channel '" + name + "' (known: " + known_layer_channels() + ")");
     }
@@ -400,15 +425,11 @@ HighlightLayer read_layer(const Field& f, int version, KeyContext& context) {
     }
   }
   // Optional (files written before it existed have none).
-  if (f.has("anchor") && !f["anchor"].json().is_null()) {
-    const Field anchor = f["anchor"];
-    SurfacePoint p;
-    p.face = anchor["face"].index();
-    std::tie(p.alpha, p.beta) = anchor["barycentric"].two(0, 1);
-    if (double(p.alpha) + double(p.beta) > 1 + 1e-6)
-      anchor["barycentric"].fail("barycentric coordinates must not add up to more than 1");
-    l.anchor = p;
-  }
+  if (f.has("anchor") && !f["anchor"].json().is_null()) l.anchor = read_surface_point(f["anchor"]);
+  if (f.has("anchor_mode"))
+    l.anchor_mode = f["anchor_mode"].choice({"maximum", "surface"}) == "surface"
+                        ? AnchorMode::Surface
+                        : AnchorMode::Maximum;
   const Field o = f["offsets"];
   std::tie(l.offsets.translate_u, l.offsets.translate_v) = o["translate"].two(-100, 100);
   l.offsets.rotation = float(o["rotation_degrees"].number(-3600, 3600) / kDegrees);
@@ -425,6 +446,12 @@ HighlightLayer read_layer(const Field& f, int version, KeyContext& context) {
   l.threshold = float(f["threshold"].number(-1, 1));
   l.softness = float(f["softness"].number(0, 1));
   if (version >= 2) l.keys = read_layer_keys(f["keys"], context);
+  if (l.anchor_mode == AnchorMode::Surface && !l.anchor && l.keys.pin.empty())
+    f["anchor_mode"].fail("a layer pinned to the surface needs the point: an anchor or pin keys");
+  if (l.anchor_mode != AnchorMode::Surface && !l.keys.pin.empty())
+    f["keys"]["pin"].fail(
+        "pin keys move a layer pinned to the surface; set anchor_mode to "
+        "\"surface\" or remove them");
   return l;
 }
 

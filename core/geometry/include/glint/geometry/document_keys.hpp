@@ -21,7 +21,7 @@ namespace glint {
 
 // One animatable channel: the light, the camera, or one of a layer's (by the layer's id).
 struct ChannelId {
-  enum class Kind { Light, Camera, Layer, Color, Visible, Texture };
+  enum class Kind { Light, Camera, Layer, Color, Visible, Texture, Pin };
   Kind kind = Kind::Light;
   std::uint32_t layer = 0;                          // the layer kinds
   LayerChannel channel = LayerChannel::TranslateU;  // Kind::Layer
@@ -32,6 +32,7 @@ struct ChannelId {
   static ChannelId color(std::uint32_t id) { return {Kind::Color, id, {}}; }
   static ChannelId visible(std::uint32_t id) { return {Kind::Visible, id, {}}; }
   static ChannelId texture(std::uint32_t id) { return {Kind::Texture, id, {}}; }
+  static ChannelId pin(std::uint32_t id) { return {Kind::Pin, id, {}}; }  // the surface point
   bool operator==(const ChannelId&) const = default;
 };
 
@@ -44,7 +45,8 @@ struct KeyRef {
 
 // For people: "Light", "Camera", "Star · Offset U".
 std::string channel_label(const HighlightDocument& document, const ChannelId& channel);
-// A layer's channels: its number channels, colour, visibility, texture.
+// A layer's channels: its number channels, colour, visibility, texture, and for a layer pinned to
+// the surface its point.
 std::vector<ChannelId> layer_channel_ids(const HighlightLayer& layer);
 // The light, the camera, then every layer's channels in document order.
 std::vector<ChannelId> all_channels(const HighlightDocument& document);

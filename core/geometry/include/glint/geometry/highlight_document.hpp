@@ -24,9 +24,14 @@ namespace glint {
 
 enum class HighlightMethod { ProjectedTexture, HalfwayVector };
 enum class BlendMode { Normal, Add, Screen };
+// Where a projected layer sits: at the maximal-intensity point nearest its anchor (it follows
+// the light), or pinned to its anchor, a point of the surface (it stays where the artist put it;
+// its frame still comes from the curvature there).
+enum class AnchorMode { Maximum, Surface };
 
 const char* to_string(HighlightMethod method);
 const char* to_string(BlendMode blend);
+const char* to_string(AnchorMode mode);
 
 // Where a layer looks for its maximum: the whole model, one connected component, or painted faces.
 struct LayerRegion {
@@ -44,6 +49,17 @@ struct SurfacePoint {
   float alpha = 0.f, beta = 0.f;
 
   bool operator==(const SurfacePoint&) const = default;
+};
+
+// A surface-anchored layer between two keys of its point, as document_at_frame evaluates it: the
+// layer's anchor is the earlier key's point, `to` the later one's, `progress` how far along
+// (0–1, by the earlier key's interpolation). The solver, which has the mesh, takes the surface
+// point nearest the blend of the two positions. Never saved.
+struct PinSegment {
+  SurfacePoint to;
+  float progress = 0.f;
+
+  bool operator==(const PinSegment&) const = default;
 };
 
 // A layer's number-valued channels that keys can animate (document_channels.hpp names them).
@@ -74,6 +90,7 @@ struct LayerKeys {
   Track<glm::dvec3> color;
   Track<bool> visible;         // stepped
   Track<std::string> texture;  // stepped
+  Track<SurfacePoint> pin;     // AnchorMode::Surface: the point the layer is pinned to
 
   Track<double>& operator[](LayerChannel c) { return channels[std::size_t(c)]; }
   const Track<double>& operator[](LayerChannel c) const { return channels[std::size_t(c)]; }
@@ -95,13 +112,16 @@ struct HighlightLayer {
   float intensity = 1.f;
   BlendMode blend = BlendMode::Normal;
   LayerRegion region;
-  // Projected texture: which maximum in the region the layer follows. With an anchor, the one
-  // nearest it; without, the broadest footprint. Stored, so that the choice depends on the
-  // document, the light and the camera alone, never on what happened before.
+  // Projected texture, AnchorMode::Maximum: which maximum in the region the layer follows. With
+  // an anchor, the one nearest it; without, the broadest footprint. Stored, so that the choice
+  // depends on the document, the light and the camera alone, never on what happened before.
+  // AnchorMode::Surface: the point the layer is pinned to (none: it shows nothing).
   std::optional<SurfacePoint> anchor;
-  ProjectorOffsets offsets;  // projected texture: relative to the automatic frame
-  AnjyoParams anjyo;         // halfway vector
-  float threshold = 0.93f;   // halfway vector: lit where N·H' > threshold
+  AnchorMode anchor_mode = AnchorMode::Maximum;
+  std::optional<PinSegment> pin_segment;  // document_at_frame's, between two pin keys
+  ProjectorOffsets offsets;               // projected texture: relative to the automatic frame
+  AnjyoParams anjyo;                      // halfway vector
+  float threshold = 0.93f;                // halfway vector: lit where N·H' > threshold
   float softness = 0.f;
   LayerKeys keys;
 

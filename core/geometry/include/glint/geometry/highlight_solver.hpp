@@ -7,9 +7,13 @@
 // broken by residual, then face), its automatic projector frame, and the frame
 // with the artist's offsets applied. The choice is a function of the document, the light and the
 // viewer only: no state from earlier calls. The search runs again only when the light, the viewer
-// or the regions change: dragging a highlight changes offsets alone and costs no search.
+// or the regions change: dragging a highlight changes offsets alone and costs no search. A layer
+// pinned to the surface (AnchorMode::Surface) needs no search: it sits at its anchor (between two
+// pin keys, at the surface point nearest the blend of their positions), with the automatic
+// frame of that point, lit or not.
 
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "glint/geometry/highlight_document.hpp"
@@ -48,6 +52,9 @@ class HighlightSolver {
  private:
   const Array<std::uint8_t>* mask_for(std::size_t layer, const LayerRegion& region);
   std::optional<glm::dvec3> position_of(const SurfacePoint& point) const;  // none: not on the mesh
+  // A surface-anchored layer's point this frame, as a maximum would be reported there.
+  std::optional<IntensityMaximum> pinned_point(const HighlightLayer& layer,
+                                               const Illumination& lit) const;
   std::size_t choose(const std::vector<IntensityMaximum>& candidates,
                      const std::vector<glm::vec2>& sizes, const std::optional<SurfacePoint>& anchor,
                      const std::vector<ProjectorFrame>& taken) const;
@@ -65,6 +72,12 @@ class HighlightSolver {
   std::optional<Illumination> searched_for_;
   std::vector<LayerRegion> searched_regions_;
   std::vector<HighlightMethod> searched_methods_;
+  std::vector<bool> searched_pinned_;
+  struct Pinned {
+    std::tuple<Index, double, double, double, double> key;  // face, α, β, σ, radius
+    std::optional<ProjectorFrame> frame;
+  };
+  std::vector<Pinned> pinned_;
   double searched_sigma_ = 0, searched_radius_ = 0;
   std::vector<std::vector<IntensityMaximum>> maxima_;  // per layer, from the last search
   std::vector<std::vector<glm::vec2>> sizes_;          // their footprints, estimated
