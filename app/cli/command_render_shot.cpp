@@ -178,8 +178,8 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
     writing = std::async(std::launch::async,
                          [image = std::move(image), file = names(f), mask = std::move(mask),
                           mask_file = mask_names ? (*mask_names)(f) : ""] {
-                           write_png(image, file);
-                           if (mask) write_png(*mask, mask_file);
+                           write_png(image, file, PngEffort::Fast);
+                           if (mask) write_png(*mask, mask_file, PngEffort::Fast);
                          });
     ++done;
     const double seconds = ms_since(start) / 1000;

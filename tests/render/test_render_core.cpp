@@ -157,6 +157,23 @@ TEST(Png, RoundTripKeepsEveryPixel) {
   std::filesystem::remove(file);
 }
 
+// Fast encoding (batch frames) is lossless too, and the same bytes every time.
+TEST(Png, FastEncodingKeepsEveryPixel) {
+  Image image = make_image(300, 200);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 300; ++x) {
+      std::uint8_t* p = image.pixel(x, y);
+      p[0] = std::uint8_t(x), p[1] = std::uint8_t(y), p[2] = std::uint8_t((x * y) >> 4),
+      p[3] = std::uint8_t(x ^ y);
+    }
+  const std::string fast = encode_png(image, "fast.png", PngEffort::Fast);
+  const std::string small = encode_png(image, "small.png");
+  EXPECT_EQ(decode_png(fast, "fast.png").rgba, image.rgba);
+  EXPECT_EQ(decode_png(small, "small.png").rgba, image.rgba);
+  EXPECT_EQ(encode_png(image, "fast.png", PngEffort::Fast), fast);
+  EXPECT_NE(fast, small);  // another encoding, not the default one by another name
+}
+
 TEST(Png, BadFilesGiveReasons) {
   EXPECT_EQ(reason_reading("/nonexistent/texture.png"), "no such file");
   EXPECT_EQ(reason_reading(write_bytes("empty.png", "")), "file is empty");

@@ -118,9 +118,10 @@ Image decode_png(std::string_view file_bytes, const std::string& name, bool* has
   return image;
 }
 
-std::string encode_png(const Image& image, const std::string& name) {
+std::string encode_png(const Image& image, const std::string& name, PngEffort effort) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
+  if (effort == PngEffort::Fast) png.flags |= PNG_IMAGE_FLAG_FAST;
   png.width = png_uint_32(image.width);
   png.height = png_uint_32(image.height);
   png.format = PNG_FORMAT_RGBA;
@@ -134,8 +135,8 @@ std::string encode_png(const Image& image, const std::string& name) {
   return encoded;
 }
 
-void write_png(const Image& image, const std::filesystem::path& file) {
-  const std::string encoded = encode_png(image, file.string());
+void write_png(const Image& image, const std::filesystem::path& file, PngEffort effort) {
+  const std::string encoded = encode_png(image, file.string(), effort);
   write_file_atomically(
       file, [&](std::ostream& out) { out.write(encoded.data(), std::streamsize(encoded.size())); });
 }

@@ -45,9 +45,14 @@ Image reduced_copy(const Image& image, int max_side);
 Image read_png(const std::filesystem::path& file, bool* has_alpha = nullptr);
 // The same from bytes held in memory; `name` is the file named in an error.
 Image decode_png(std::string_view bytes, const std::string& name, bool* has_alpha = nullptr);
+// How hard zlib works: Small (the default) or Fast — several times quicker, files somewhat
+// larger, the same pixels (batch frames, written while the next frame renders).
+enum class PngEffort { Small, Fast };
 // The PNG bytes of an image; `name` is the file named in an error.
-std::string encode_png(const Image& image, const std::string& name);
+std::string encode_png(const Image& image, const std::string& name,
+                       PngEffort effort = PngEffort::Small);
 // Writes atomically (temporary file, then rename).
-void write_png(const Image& image, const std::filesystem::path& file);
+void write_png(const Image& image, const std::filesystem::path& file,
+               PngEffort effort = PngEffort::Small);
 
 }  // namespace glint
