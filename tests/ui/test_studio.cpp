@@ -521,6 +521,8 @@ class StudioTest : public QObject {
     timeline.transport_actions()[5]->trigger();
     QCOMPARE(doc.frame(), 1);
     QVERIFY(distance(green_blob(f.grab()).centroid, at1.centroid) < 0.5);
+    // Frames already tracked are not solved again when the timeline comes back to them.
+    QVERIFY(!f.viewport().scene().stats().searched);
     // The drag's keys were one undo step.
     doc.undo_stack()->undo();
     QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{1});

@@ -187,6 +187,10 @@ TEST(ShotSolver, AFrameIsTheSameWhicheverWayItIsReached) {
   const ProjectorFrame expected = apply_offsets(offset.automatic, moved.layers[0].offsets);
   EXPECT_EQ(offset.frame.center, expected.center);
   EXPECT_GT(glm::length(offset.frame.center - at20.layers[0].solved.frame.center), 0.0);
+  // Nor does the frame the artist is on (a scrub moves it on every step).
+  moved.timeline.current = 33;
+  played.solve(moved, 33);
+  EXPECT_EQ(played.cached_frames(), 50u);
   // Anything else starts again.
   HighlightDocument edited = d;
   edited.sigma = 0.8;

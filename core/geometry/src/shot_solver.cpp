@@ -135,10 +135,11 @@ TrackedFrame ShotSolver::step(const HighlightDocument& document, int frame,
 namespace {
 
 // What tracking depends on: the document without the artist's offsets (they move the projector
-// off its automatic frame but never change which maximum a layer follows), so that dragging a
-// keyed highlight keeps the solved frames.
+// off its automatic frame but never change which maximum a layer follows) and without the current
+// frame, so that scrubbing and dragging a keyed highlight keep the solved frames.
 HighlightDocument tracking_key(const HighlightDocument& document) {
   HighlightDocument key = document;
+  key.timeline.current = key.timeline.first;  // where the artist is changes nothing tracked
   for (HighlightLayer& l : key.layers) {
     l.offsets = {};
     for (LayerChannel c : {LayerChannel::TranslateU, LayerChannel::TranslateV,
