@@ -398,10 +398,16 @@ void MainWindow::build_actions() {
       ->setToolTip(tr("Key the field under the cursor, or over the view the layer's placement"));
   time->addAction(tr("&Delete Key"), QKeySequence(Qt::ALT | Qt::Key_I), this,
                   [this] { delete_key(); });
-  time->addAction(tr("Key &Light"), QKeySequence(Qt::SHIFT | Qt::Key_L), this,
-                  [this] { document_.insert_keys(tr("Key Light"), {ChannelId::light()}); });
-  time->addAction(tr("Key &Camera"), QKeySequence(Qt::SHIFT | Qt::Key_K), this,
-                  [this] { document_.insert_camera_key(camera_state(viewport_->camera())); });
+  time->addAction(tr("Key &Light"), QKeySequence(Qt::SHIFT | Qt::Key_L), this, [this] {
+    if (!document_.has_model()) return;
+    document_.insert_keys(tr("Key Light"), {ChannelId::light()});
+    statusBar()->showMessage(tr("Keyed the light on frame %1").arg(document_.frame()), 4000);
+  });
+  time->addAction(tr("Key &Camera"), QKeySequence(Qt::SHIFT | Qt::Key_K), this, [this] {
+    if (!document_.has_model()) return;
+    document_.insert_camera_key(camera_state(viewport_->camera()));
+    statusBar()->showMessage(tr("Keyed the camera on frame %1").arg(document_.frame()), 4000);
+  });
   time->addSeparator();
   time->addAction(timeline_->auto_key_action());
 

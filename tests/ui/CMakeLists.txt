@@ -20,6 +20,7 @@ set(glint_ui_test_functions
   autosaveRestoresAfterAKilledProcess
   pinnedHighlightStaysOnTheSurfaceAndItsKeysMoveIt
   escapeCancelsADragAndRestoresItsStart
+  cameraKeysMoveTheViewWithTheFrame
   dragMovesHighlightOverSurfaceAndUndoRestores
   rotateWithRingAndModifierDrag
   scaleWithHandlesAndWheel

@@ -804,6 +804,35 @@ class StudioTest : public QObject {
     QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{1});
   }
 
+  // Camera keys move the view with the frame, along the orbit between them.
+  void cameraKeysMoveTheViewWithTheFrame() {
+    StudioFixture f;
+    QVERIFY(f.open(kBear));
+    ui::StudioDocument& doc = f.document();
+    ui::StudioViewport& view = f.viewport();
+    const CameraState a = camera_state(view.camera());
+    doc.insert_camera_key(a);
+    doc.set_frame(21);
+    orbit_camera(view.camera(), 60, 0, {0.f, 1.f, 0.f});
+    view.camera_moved();
+    doc.insert_camera_key(camera_state(view.camera()));
+    QCOMPARE(key_frames(doc.highlights(), ChannelId::camera()), (std::vector<int>{1, 21}));
+    // Two smooth keys: halfway along the 60° orbit on frame 11 (3t² − 2t³ = ½ at t = ½).
+    doc.set_frame(11);
+    const CameraState mid = camera_state(view.camera());
+    const glm::vec3 from = glm::normalize(a.position - a.focal_point);
+    const glm::vec3 now = glm::normalize(mid.position - mid.focal_point);
+    const double degrees =
+        std::acos(std::clamp(double(glm::dot(from, now)), -1.0, 1.0)) * 180 / M_PI;
+    QVERIFY2(std::abs(degrees - 30) < 0.5, qPrintable(QString("%1°").arg(degrees)));
+    QVERIFY(std::abs(glm::length(mid.position - mid.focal_point)
+                     - glm::length(a.position - a.focal_point))
+            < 1e-4f * glm::length(a.position - a.focal_point));
+    doc.set_frame(1);
+    QVERIFY(glm::length(camera_state(view.camera()).position - a.position)
+            < 1e-4f * glm::length(a.position - a.focal_point));
+  }
+
   void keyedShotKeepsItsKeysThroughAnEditAndASave() {
     const std::filesystem::path folder = dir() / "keyed";
     std::filesystem::create_directories(folder);

@@ -168,9 +168,15 @@ void CurveView::paintEvent(QPaintEvent*) {
       p.setBrush(color);
       p.drawEllipse(q, 4, 4);
     }
+    // The channel's own name when every curve is one layer's, else with the layer's.
+    QString label = QString::fromStdString(channel_label(document_.highlights(), c));
+    const bool one_layer = std::all_of(channels_.begin(), channels_.end(),
+                                       [&](const ChannelId& o) { return o.layer == c.layer; });
+    if (one_layer) label = label.mid(label.indexOf(QString::fromUtf8(" · ")) + 3);
     p.setPen(color);
-    p.drawText(QRectF(6, 4 + 16 * double(i), kLeft - 70, 16), Qt::AlignLeft | Qt::AlignVCenter,
-               QString::fromStdString(channel_label(document_.highlights(), c)));
+    const QRectF box(6, 4 + 16 * double(i), kLeft - 70, 16);
+    p.drawText(box, Qt::AlignLeft | Qt::AlignVCenter,
+               p.fontMetrics().elidedText(label, Qt::ElideRight, int(box.width())));
   }
   const double xc = sheet_.x_of(document_.frame());
   p.setPen(QPen(QColor(70, 140, 255), 2));

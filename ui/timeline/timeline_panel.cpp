@@ -53,6 +53,9 @@ TimelinePanel::TimelinePanel(StudioDocument& document, QWidget* parent)
   previous_frame_ =
       action(QString::fromUtf8("◁"), tr("Previous frame"), QKeySequence(Qt::Key_Left));
   play_ = action(QString::fromUtf8("▶"), tr("Play / pause"), QKeySequence(Qt::Key_Space));
+  // As wide playing as paused: the bar does not shift when the glyph changes.
+  if (auto* button = qobject_cast<QToolButton*>(bar->itemAt(bar->count() - 1)->widget()))
+    button->setFixedWidth(button->fontMetrics().horizontalAdvance(QString::fromUtf8("❚❚")) + 16);
   play_->setCheckable(true);
   next_frame_ = action(QString::fromUtf8("▷"), tr("Next frame"), QKeySequence(Qt::Key_Right));
   next_key_ = action(QString::fromUtf8("▶◆"), tr("Next key"), QKeySequence(Qt::Key_Up));
