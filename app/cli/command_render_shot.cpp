@@ -16,11 +16,10 @@
 #include "glint/geometry/builtin_id.hpp"
 #include "glint/geometry/document_at_frame.hpp"
 #include "glint/geometry/elapsed.hpp"
-#include "glint/geometry/shot_solver.hpp"
 #include "glint/geometry/toon_ramp.hpp"
 #include "glint/render/camera_navigation.hpp"
-#include "glint/render/document_layers.hpp"
 #include "glint/render/offscreen_window.hpp"
+#include "glint/render/shot_scene.hpp"
 #include "glint/render/toon_renderer.hpp"
 
 #include "arguments.hpp"
@@ -126,21 +125,21 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
   style.width = float(std::max(1, height / 360)) * 1.5f;
   scene.set_silhouettes(style);
   window.add_renderer(scene.renderer());
-  ShotSolver solver(surface, *shot.model->curvature);
+  ShotScene shot_scene(surface, *shot.model->curvature);
   const TextureLookup lookup = [&](const std::string& id) {
     return TextureRef{&textures.get(id), 0};
   };
 
-  // One frame's state: evaluated document, tracked projectors, renderer layers.
+  // One frame's state: the evaluated document, its tracked projectors and the renderer's layers,
+  // the same step Studio's views take.
   HighlightDocument at;
   const auto show = [&](int f) {
     at = document_at_frame(document, f);
-    std::vector<SolvedLayer> solved;
-    for (const TrackedLayer& t : solver.solve(document, f).layers)
-      solved.push_back(t.solved);
+    const ShotScene::Frame& frame =
+        shot_scene.prepare(document, at, f, at.camera, viewer_of(at.camera), lookup);
     scene.set_light(at.light);
     apply_camera_state(scene.camera(), at.camera);
-    scene.set_layers(document_layers(at, solved, lookup).layers);
+    scene.set_layers(frame.layers.layers);
   };
 
   // The first frame compiles the shaders; its re-renders measure a still frame.

@@ -27,6 +27,7 @@ add_library(glint_render STATIC
   src/image.cpp
   src/offscreen_window.cpp
   src/polydata.cpp
+  src/shot_scene.cpp
   src/toon_renderer.cpp
   ${GLINT_SHADER_SOURCE}
 )

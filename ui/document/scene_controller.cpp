@@ -1,6 +1,5 @@
 #include "document/scene_controller.hpp"
 
-#include <chrono>
 #include <stdexcept>
 
 #include <vtkRenderer.h>
@@ -24,11 +23,9 @@ SceneController::SceneController(StudioDocument& document, QObject* parent)
 SceneController::~SceneController() = default;
 
 void SceneController::model_replaced() {
-  solver_.reset();
-  shot_.reset();
+  scene_.reset();
   renderer_->set_surface(document_.surface(), document_.curvature());
-  solver_ = std::make_unique<HighlightSolver>(document_.surface(), document_.curvature());
-  shot_ = std::make_unique<ShotSolver>(document_.surface(), document_.curvature());
+  scene_ = std::make_unique<ShotScene>(document_.surface(), document_.curvature());
   ramp_.clear();
   document_changed();
 }
@@ -38,7 +35,7 @@ void SceneController::set_filter(const ViewFilter& filter) {
   filter_ = filter;
   refresh_filtered();
   if (mask_changed) renderer_->set_mask_mode(filter.mask);
-  if (solver_) solver_->reset();
+  if (scene_) scene_->reset();
   Q_EMIT needs_render();
 }
 
@@ -88,53 +85,24 @@ const SolvedLayer* SceneController::solved_layer(int index) const {
   return &solved_[std::size_t(index)];
 }
 
-void SceneController::solve_tracked() {
-  // The shot as the CLI renders it, tracked from its first frame, seen from this view's camera
-  // unless the camera is keyed; the offsets shown (changes since the key included) on top.
-  HighlightDocument shot = document_.highlights();
-  if (shot.camera_keys.empty()) shot.camera = camera_state(renderer_->camera());
-  const TrackedFrame& tracked = shot_->solve(shot, document_.frame());
-  const HighlightDocument& shown = document_.shown();
-  solved_.resize(tracked.layers.size());
-  for (std::size_t i = 0; i < solved_.size(); ++i) {
-    solved_[i] = tracked.layers[i].solved;
-    if (solved_[i].found && i < shown.layers.size())
-      solved_[i].frame = apply_offsets(solved_[i].automatic, shown.layers[i].offsets);
-  }
-  stats_.searched = shot_->frames_solved() != solved_before_;
-  solved_before_ = shot_->frames_solved();
-}
-
 void SceneController::prepare_frame() {
-  if (!solver_) return;
-  // Built when the document or the filter changes, never per frame.
-  const HighlightDocument& d = filter_.only_layer ? filtered_ : document_.shown();
-  if (!filter_.only_layer && document_.highlights().animated()) {
-    const auto start = std::chrono::steady_clock::now();
-    solve_tracked();
-    if (stats_.searched) {
-      stats_.search_ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
-      stats_.faces = stats_.solved = 0;
-    }
-  } else {
-    solved_ = solver_->solve(d, renderer_->viewer());
-    const SolveStats& s = solver_->stats();
-    stats_.searched = s.searched;
-    if (s.searched) {
-      stats_.search_ms = s.search_ms;
-      stats_.faces = s.faces;
-      stats_.solved = s.solved;
-    }
-  }
+  if (!scene_) return;
+  // A filtered view (the compare panes) draws one layer of the frame as a still document.
+  const HighlightDocument& shown = filter_.only_layer ? filtered_ : document_.shown();
+  const HighlightDocument& keyed = filter_.only_layer ? filtered_ : document_.highlights();
   TextureStore& textures = document_.textures();
-  DocumentLayers drawn = document_layers(d, solved_, [&](const std::string& id) {
-    return TextureRef{textures.find(id), textures.version(id)};
-  });
-  render_layers_ = std::move(drawn.layers);
-  not_drawn_ = drawn.not_drawn;
-  renderer_->set_layers(render_layers_);
+  const ShotScene::Frame& f =
+      scene_->prepare(keyed, shown, document_.frame(), camera_state(renderer_->camera()),
+                      renderer_->viewer(), [&](const std::string& id) {
+                        return TextureRef{textures.find(id), textures.version(id)};
+                      });
+  solved_ = f.solved;
+  stats_.searched = f.searched;
+  stats_.search_ms = f.search_ms;
+  stats_.faces = f.faces;
+  stats_.solved = f.solved_faces;
+  not_drawn_ = f.layers.not_drawn;
+  renderer_->set_layers(f.layers.layers);
 }
 
 }  // namespace glint::ui

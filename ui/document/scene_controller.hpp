@@ -1,9 +1,9 @@
 #pragma once
-// Draws a StudioDocument: owns the toon renderer of one view and the highlight solver, and turns
-// the document into renderer state. Document edits set uniforms only; the per-frame work (the
-// maximal-intensity search, which reruns only when light, viewer or regions changed) happens in
-// prepare_frame(), called by the viewport just before VTK renders. A keyed document is drawn at
-// the current frame as tracked from its first frame (shot_solver.hpp), as the CLI renders it.
+// Draws a StudioDocument: the Qt adapter between the document and one view's toon renderer.
+// ShotScene (core/render) turns the document into renderer state exactly as the CLI renders it —
+// a keyed document at the current frame, tracked from its first frame. Document edits set
+// uniforms only; the per-frame work (the search, which reruns only when the light, the viewer,
+// the regions or the frame change) happens in prepare_frame(), just before VTK renders.
 
 #include <memory>
 #include <optional>
@@ -11,8 +11,7 @@
 
 #include <QObject>
 
-#include "glint/geometry/highlight_solver.hpp"
-#include "glint/geometry/shot_solver.hpp"
+#include "glint/render/shot_scene.hpp"
 #include "glint/render/toon_renderer.hpp"
 
 namespace glint::ui {
@@ -62,17 +61,13 @@ class SceneController : public QObject {
   void model_replaced();
   void document_changed();
   void refresh_filtered();
-  void solve_tracked();
 
   StudioDocument& document_;
   std::unique_ptr<ToonRenderer> renderer_;
-  std::unique_ptr<HighlightSolver> solver_;  // a still document
-  std::unique_ptr<ShotSolver> shot_;         // a keyed one, tracked along its timeline
-  std::size_t solved_before_ = 0;
+  std::unique_ptr<ShotScene> scene_;  // document → renderer layers, as the CLI renders them
   ViewFilter filter_;
   HighlightDocument filtered_;  // what a filtered view draws: the document with one layer
   std::vector<SolvedLayer> solved_;
-  std::vector<RenderLayer> render_layers_;
   FrameStats stats_;
   int not_drawn_ = 0;
   std::string ramp_;

@@ -68,6 +68,9 @@ TimelinePanel::TimelinePanel(StudioDocument& document, QWidget* parent)
                      QKeySequence());
   auto_key_->setCheckable(true);
   auto_key_->setObjectName("AutoKey");
+  // Red while recording, as in every animation package.
+  if (auto* button = qobject_cast<QToolButton*>(bar->itemAt(bar->count() - 1)->widget()))
+    button->setStyleSheet("QToolButton:checked { color: #ff4040; background: #4a2020; }");
   bar->addSpacing(8);
 
   const auto spin = [&](const QString& label, int lo, int hi) {

@@ -1,0 +1,45 @@
+#pragma once
+// A highlight document turned into what a view draws on one frame: the one step from document to
+// renderer layers that Studio's views and `glint render --sidecar` share. A keyed document is
+// tracked along its shot from the first frame (shot_solver.hpp), seen from the view's camera
+// unless its camera is keyed; a still one is searched for the view's viewer (highlight_solver.hpp).
+// The values drawn — offsets, colours, regions — come from `shown`, the still document of the
+// frame (in Studio with the artist's changes since the key). No Qt.
+
+#include <cstddef>
+#include <vector>
+
+#include "glint/geometry/highlight_solver.hpp"
+#include "glint/geometry/shot_solver.hpp"
+#include "glint/render/document_layers.hpp"
+
+namespace glint {
+
+class ShotScene {
+ public:
+  ShotScene(const Surface& surface, const CurvatureField& curvature);
+
+  struct Frame {
+    std::vector<SolvedLayer> solved;  // one per layer of `shown`, fitted to the textures
+    DocumentLayers layers;            // for ToonRenderer::set_layers
+    bool searched = false;            // this call searched (a new frame, light, view or region)
+    double search_ms = 0;             // of the last call that searched
+    std::size_t faces = 0, solved_faces = 0;  // still documents: faces searched, faces solved
+  };
+
+  // `keyed` with its keys and `shown` the still document of `frame` (the same layers); `camera`
+  // and `viewer` what the view looks from. `shown` must outlive the returned layers.
+  const Frame& prepare(const HighlightDocument& keyed, const HighlightDocument& shown, int frame,
+                       const CameraState& camera, const Viewer& viewer,
+                       const TextureLookup& textures);
+  // Drops the still document's cached search (the result is the same with or without it).
+  void reset() { still_.reset(); }
+
+ private:
+  HighlightSolver still_;
+  ShotSolver shot_;
+  Frame frame_;
+  std::size_t tracked_before_ = 0;
+};
+
+}  // namespace glint

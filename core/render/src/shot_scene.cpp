@@ -1,0 +1,48 @@
+#include "glint/render/shot_scene.hpp"
+
+#include "glint/geometry/elapsed.hpp"
+
+namespace glint {
+
+ShotScene::ShotScene(const Surface& surface, const CurvatureField& curvature)
+    : still_(surface, curvature), shot_(surface, curvature) {}
+
+const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
+                                           const HighlightDocument& shown, int frame,
+                                           const CameraState& camera, const Viewer& viewer,
+                                           const TextureLookup& textures) {
+  if (keyed.animated()) {
+    // The shot as it is rendered, seen from this camera unless the camera is keyed.
+    const auto start = std::chrono::steady_clock::now();
+    HighlightDocument shot = keyed;
+    if (shot.camera_keys.empty()) shot.camera = camera;
+    const TrackedFrame& tracked = shot_.solve(shot, frame);
+    frame_.solved.resize(tracked.layers.size());
+    for (std::size_t i = 0; i < frame_.solved.size(); ++i) {
+      SolvedLayer& s = frame_.solved[i];
+      s = tracked.layers[i].solved;
+      // The offsets shown (changes since the key included) on the tracked automatic frame.
+      if (s.found && i < shown.layers.size())
+        s.frame = apply_offsets(s.automatic, shown.layers[i].offsets);
+    }
+    frame_.searched = shot_.frames_solved() != tracked_before_;
+    tracked_before_ = shot_.frames_solved();
+    if (frame_.searched) {
+      frame_.search_ms = ms_since(start);
+      frame_.faces = frame_.solved_faces = 0;
+    }
+  } else {
+    frame_.solved = still_.solve(shown, viewer);
+    const SolveStats& s = still_.stats();
+    frame_.searched = s.searched;
+    if (s.searched) {
+      frame_.search_ms = s.search_ms;
+      frame_.faces = s.faces;
+      frame_.solved_faces = s.solved;
+    }
+  }
+  frame_.layers = document_layers(shown, frame_.solved, textures);
+  return frame_;
+}
+
+}  // namespace glint
