@@ -15,6 +15,11 @@ namespace glint::ui {
 SceneController::SceneController(StudioDocument& document, QObject* parent)
     : QObject(parent), document_(document), renderer_(std::make_unique<ToonRenderer>()) {
   connect(&document_, &StudioDocument::model_replaced, this, &SceneController::model_replaced);
+  // Slices of 8 ms between events: the window stays responsive while the shot is tracked ahead.
+  ahead_.setSingleShot(true);
+  connect(&ahead_, &QTimer::timeout, this, [this] {
+    if (scene_ && scene_->track_ahead(8.0)) ahead_.start(0);
+  });
   connect(&document_, &StudioDocument::changed, this, &SceneController::document_changed);
   connect(&document_, &StudioDocument::texture_changed, this, [this] { Q_EMIT needs_render(); });
   if (document_.has_model()) model_replaced();
@@ -23,6 +28,7 @@ SceneController::SceneController(StudioDocument& document, QObject* parent)
 SceneController::~SceneController() = default;
 
 void SceneController::model_replaced() {
+  ahead_.stop();
   scene_.reset();
   renderer_->set_surface(document_.surface(), document_.curvature());
   scene_ = std::make_unique<ShotScene>(document_.surface(), document_.curvature());
@@ -103,6 +109,7 @@ void SceneController::prepare_frame() {
   stats_.solved = f.solved_faces;
   not_drawn_ = f.layers.not_drawn;
   renderer_->set_layers(f.layers.layers);
+  if (!filter_.only_layer && keyed.animated() && !ahead_.isActive()) ahead_.start(0);
 }
 
 }  // namespace glint::ui

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <QObject>
+#include <QTimer>
 
 #include "glint/render/shot_scene.hpp"
 #include "glint/render/toon_renderer.hpp"
@@ -65,6 +66,7 @@ class SceneController : public QObject {
   StudioDocument& document_;
   std::unique_ptr<ToonRenderer> renderer_;
   std::unique_ptr<ShotScene> scene_;  // document → renderer layers, as the CLI renders them
+  QTimer ahead_;                      // tracks the rest of a keyed shot while the UI is idle
   ViewFilter filter_;
   HighlightDocument filtered_;  // what a filtered view draws: the document with one layer
   std::vector<SolvedLayer> solved_;

@@ -1,5 +1,7 @@
 #include "glint/render/shot_scene.hpp"
 
+#include <algorithm>
+
 #include "glint/geometry/elapsed.hpp"
 
 namespace glint {
@@ -17,6 +19,8 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
     HighlightDocument shot = keyed;
     if (shot.camera_keys.empty()) shot.camera = camera;
     const TrackedFrame& tracked = shot_.solve(shot, frame);
+    last_shot_ = std::move(shot);
+    has_shot_ = true;
     frame_.solved.resize(tracked.layers.size());
     for (std::size_t i = 0; i < frame_.solved.size(); ++i) {
       SolvedLayer& s = frame_.solved[i];
@@ -32,6 +36,7 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
       frame_.faces = frame_.solved_faces = 0;
     }
   } else {
+    has_shot_ = false;
     frame_.solved = still_.solve(shown, viewer);
     const SolveStats& s = still_.stats();
     frame_.searched = s.searched;
@@ -43,6 +48,17 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
   }
   frame_.layers = document_layers(shown, frame_.solved, textures);
   return frame_;
+}
+
+bool ShotScene::track_ahead(double budget_ms) {
+  if (!has_shot_) return false;
+  const Timeline& t = last_shot_.timeline;
+  const std::size_t count = std::size_t(std::max(0, t.frame_count()));
+  const auto start = std::chrono::steady_clock::now();
+  while (shot_.cached_frames() < count && ms_since(start) < budget_ms)
+    shot_.solve(last_shot_, t.first + int(shot_.cached_frames()));
+  tracked_before_ = shot_.frames_solved();  // frames tracked ahead are no search of a frame shown
+  return shot_.cached_frames() < count;
 }
 
 }  // namespace glint

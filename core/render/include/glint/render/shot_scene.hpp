@@ -34,12 +34,18 @@ class ShotScene {
                        const TextureLookup& textures);
   // Drops the still document's cached search (the result is the same with or without it).
   void reset() { still_.reset(); }
+  // Tracks further frames of the keyed document last prepared, for about `budget_ms` at most;
+  // true while frames of its shot remain. Studio calls it when idle, so that a later jump finds
+  // its frame already tracked (frames are tracked in order, so one far ahead costs them all).
+  bool track_ahead(double budget_ms);
 
  private:
   HighlightSolver still_;
   ShotSolver shot_;
   Frame frame_;
   std::size_t tracked_before_ = 0;
+  HighlightDocument last_shot_;  // what the last keyed prepare() tracked
+  bool has_shot_ = false;
 };
 
 }  // namespace glint
