@@ -2,17 +2,23 @@
 
 #include <algorithm>
 
+#include <QAbstractItemView>
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QCursor>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QKeyEvent>
 #include <QLabel>
+#include <QLineEdit>
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -115,6 +121,7 @@ MainWindow::MainWindow() {
 
   build_docks();
   build_actions();
+  qApp->installEventFilter(this);
   autosave_ = std::make_unique<Autosave>(
       document_, [this] { return camera_state(viewport_->camera()); }, this);
   connect(autosave_.get(), &Autosave::failed, this, [this](const QString& m) {
@@ -207,7 +214,7 @@ void MainWindow::build_docks() {
 }
 
 bool MainWindow::offer_recovery() {
-  const std::vector<RecoveryRecord> found = orphaned_recoveries();
+  const std::vector<RecoveryRecord> found = orphaned_recoveries(autosave_->folder());
   if (found.empty()) return false;
   const RecoveryRecord& r = found.front();
   if (error_sink_) return false;  // unattended: never block on a question
@@ -314,6 +321,12 @@ void MainWindow::build_actions() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = document_.undo_stack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcuts(QKeySequence::Undo);
+  // Changes since the key are no undo step of their own: Undo drops them first.
+  disconnect(undo, &QAction::triggered, nullptr, nullptr);
+  connect(undo, &QAction::triggered, this, [this] {
+    if (!document_.drop_changes_since_key()) document_.undo_stack()->undo();
+  });
+  undo_action_ = undo;
   QAction* redo = document_.undo_stack()->createRedoAction(this, tr("&Redo"));
   redo->setShortcuts(
       {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
@@ -613,7 +626,9 @@ void MainWindow::model_loaded(std::shared_ptr<LoadedModel> loaded) {
     restoring_.reset();
     for (const RecoveryRecord::Texture& t : r.textures) {
       try {
-        document_.textures().put(t.id, read_png(t.file), true);
+        // A file imported from outside the folder is copied beside the document on save, as
+        // after an import; the others were painted and are unsaved.
+        document_.textures().put(t.id, read_png(t.file), !TextureStore::outside_folder(t.id));
       } catch (const std::exception& e) {
         warnings << tr("autosaved texture %1: %2")
                         .arg(QString::fromStdString(t.id), QString::fromUtf8(e.what()));
@@ -797,6 +812,26 @@ void MainWindow::update_stats(double frame_ms) {
 
 QString MainWindow::status_text() const {
   return fps_label_->text() + " | " + stage_label_->text() + " | " + iou_label_->text();
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::ShortcutOverride) {
+    const auto* key = static_cast<QKeyEvent*>(event);
+    const int k = key->key();
+    const bool navigation = k == Qt::Key_Up || k == Qt::Key_Down || k == Qt::Key_Left
+                            || k == Qt::Key_Right || k == Qt::Key_Home || k == Qt::Key_End
+                            || k == Qt::Key_Space || k == Qt::Key_PageUp || k == Qt::Key_PageDown;
+    if (navigation && key->modifiers() == Qt::NoModifier) {
+      for (QObject* w = watched; w; w = w->parent())
+        if (qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QAbstractSlider*>(w)
+            || qobject_cast<QAbstractItemView*>(w) || qobject_cast<QComboBox*>(w)
+            || qobject_cast<QLineEdit*>(w)) {
+          event->accept();  // the widget's own key, not the timeline's
+          return true;
+        }
+    }
+  }
+  return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

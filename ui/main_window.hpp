@@ -64,6 +64,7 @@ class MainWindow : public QMainWindow {
   std::vector<ChannelId> insert_key(QWidget* hovered = nullptr);
   std::vector<ChannelId> delete_key(QWidget* hovered = nullptr);
   Autosave& autosave() { return *autosave_; }
+  QAction* undo_action() const { return undo_action_; }
   // After a crash: asks whether to restore the newest recovery record a Studio that no longer
   // runs left behind (autosave.hpp). True when a restore was started.
   bool offer_recovery();
@@ -90,6 +91,9 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  // Arrow keys, Home, End and Space go to the field, list or slider that has focus; the
+  // timeline's shortcuts take them everywhere else.
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -126,6 +130,7 @@ class MainWindow : public QMainWindow {
   TextureLibraryPanel* library_ = nullptr;
   TexturePainter* painter_ = nullptr;
   TimelinePanel* timeline_ = nullptr;
+  QAction* undo_action_ = nullptr;
   std::unique_ptr<Autosave> autosave_;
   std::optional<RecoveryRecord> restoring_;
   QDockWidget* painter_dock_ = nullptr;

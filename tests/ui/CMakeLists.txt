@@ -21,6 +21,7 @@ set(glint_ui_test_functions
   pinnedHighlightStaysOnTheSurfaceAndItsKeysMoveIt
   escapeCancelsADragAndRestoresItsStart
   cameraKeysMoveTheViewWithTheFrame
+  changesSinceTheKeyAreDrawnAndPinsKeyWhatIsShown
   dragMovesHighlightOverSurfaceAndUndoRestores
   rotateWithRingAndModifierDrag
   scaleWithHandlesAndWheel

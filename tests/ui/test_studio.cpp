@@ -556,6 +556,14 @@ class StudioTest : public QObject {
     doc.undo_stack()->undo();
     QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{1});
     QCOMPARE(doc.shown().layers[0].offsets.translate_u, 0.f);
+    // Undo first drops a change since the key (it is no undo step of its own).
+    field->spin_box()->setValue(0.3);
+    QVERIFY(doc.changed_since_key(u));
+    const int index = doc.undo_stack()->index();
+    f.window().undo_action()->trigger();
+    QVERIFY(!doc.changed_since_key(u));
+    QCOMPARE(doc.undo_stack()->index(), index);
+    QCOMPARE(doc.shown().layers[0].offsets.translate_u, 0.f);
     // A change since the key lasts until the frame changes.
     field->spin_box()->setValue(0.3);
     QVERIFY(doc.changed_since_key(u));
@@ -583,6 +591,17 @@ class StudioTest : public QObject {
     QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{30});
     doc.undo_stack()->undo();
     QCOMPARE(key_frames(doc.highlights(), u), std::vector<int>{1});
+    // ↓ in a field steps the field, not the timeline (elsewhere it jumps to the previous key,
+    // frame 1 here).
+    f.window().show();
+    QDoubleSpinBox* intensity = f.window().properties_panel()->field("intensity")->spin_box();
+    intensity->setFocus();
+    const int frame = doc.frame();
+    const double value = intensity->value();
+    QVERIFY(frame > 1);
+    QTest::keyClick(intensity, Qt::Key_Down);
+    QCOMPARE(doc.frame(), frame);
+    QVERIFY(intensity->value() < value);
   }
 
   // Run in a child process by autosaveRestoresAfterAKilledProcess: edits, waits for the autosave,
@@ -599,8 +618,11 @@ class StudioTest : public QObject {
     f.window().layers_panel()->add_layer();
     f.window().painter()->new_texture(64);
     f.window().painter()->fill();
-    const std::filesystem::path record =
-        ui::recovery_root() / std::to_string(QCoreApplication::applicationPid()) / "record.json";
+    // A texture imported from outside the document's folder, on the first layer.
+    f.document().set_current_layer(0);
+    QVERIFY(
+        f.window().texture_library()->import_file(qEnvironmentVariable("GLINT_TEST_AUTOSAVE_PNG")));
+    const std::filesystem::path record = f.window().autosave().folder() / "record.json";
     QTRY_VERIFY_WITH_TIMEOUT(std::filesystem::exists(record), 20000);
     // Everything above is in the record once the texture is: the fill came last.
     const auto textures_saved = [&] {
@@ -611,7 +633,7 @@ class StudioTest : public QObject {
         return std::size_t(0);
       }
     };
-    QTRY_COMPARE_WITH_TIMEOUT(textures_saved(), std::size_t(1), 40000);
+    QTRY_COMPARE_WITH_TIMEOUT(textures_saved(), std::size_t(2), 40000);
     std::printf("autosaved\n");
     std::fflush(stdout);
     QTest::qWait(600000);  // until killed
@@ -628,6 +650,10 @@ class StudioTest : public QObject {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("GLINT_TEST_AUTOSAVE_MODEL", QString::fromStdString(model.string()));
     env.insert("GLINT_RECOVERY_DIR", QString::fromStdString(recovery.string()));
+    const std::filesystem::path elsewhere = dir() / "elsewhere" / "spot.png";
+    std::filesystem::create_directories(elsewhere.parent_path());
+    write_png(make_image(24, 16, 200, 30, 30, 255), elsewhere);
+    env.insert("GLINT_TEST_AUTOSAVE_PNG", QString::fromStdString(elsewhere.string()));
     child.setProcessEnvironment(env);
     child.setProcessChannelMode(QProcess::SeparateChannels);
     // The child's own home folder is made below its working folder; killed, it cannot remove it.
@@ -662,10 +688,14 @@ class StudioTest : public QObject {
       QVERIFY(f.document().textures().unsaved(d.layers[1].texture));
       const Image* painted = f.document().textures().find(d.layers[1].texture);
       QVERIFY(painted && painted->width == 64);
+      // The imported file outside the folder comes back under its own id, pixels and all.
+      QVERIFY(d.layers[0].texture.find("spot.png") != std::string::npos);
+      const Image* imported = f.document().textures().find(d.layers[0].texture);
+      QVERIFY(imported && imported->width == 24 && imported->height == 16);
       QVERIFY(f.document().modified());
       QCOMPARE(f.document().sidecar_path(), sidecar_path_for(model));
       QVERIFY(!std::filesystem::exists(found[0].folder));  // taken over by this Studio
-      QVERIFY(ui::orphaned_recoveries().empty());
+      QVERIFY(ui::orphaned_recoveries(f.window().autosave().folder()).empty());
       // Undo shows the document on disk (here: none yet, the starter layer); redo brings it back.
       f.document().undo_stack()->undo();
       QCOMPARE(f.document().highlights().layers.size(), std::size_t(1));
@@ -831,6 +861,51 @@ class StudioTest : public QObject {
     doc.set_frame(1);
     QVERIFY(glm::length(camera_state(view.camera()).position - a.position)
             < 1e-4f * glm::length(a.position - a.focal_point));
+  }
+
+  // A change since the key is drawn at once (the light moves the highlight, not only the
+  // shading), and a pin keyed between two pin keys keys the point shown there.
+  void changesSinceTheKeyAreDrawnAndPinsKeyWhatIsShown() {
+    StudioFixture f;
+    QVERIFY(f.open(kBear));
+    f.mark_layer(0);
+    ui::StudioDocument& doc = f.document();
+    doc.edit_keys("Keys", [](HighlightDocument& d) {
+      d.light_keys = {{1, {0.4, 0.6, 1.0}}, {40, {0.2, 0.5, 1.0}}};
+    });
+    doc.set_frame(20);
+    const Blob keyed = green_blob(f.grab());
+    QVERIFY(keyed.pixels > 50);
+    const HighlightDocument before = doc.highlights();
+    doc.edit("Light", [](HighlightDocument& d) {
+      d.light = Light::directional({-0.5f, 0.3f, 1.f});
+    });
+    QVERIFY(doc.changed_since_key(ChannelId::light()));
+    QCOMPARE(doc.highlights(), before);
+    const Blob changed = green_blob(f.grab());
+    QVERIFY2(distance(changed.centroid, keyed.centroid) > 10,
+             qPrintable(QString("moved %1 px").arg(distance(changed.centroid, keyed.centroid))));
+    doc.set_frame(21);
+    doc.set_frame(20);
+    QVERIFY(distance(green_blob(f.grab()).centroid, keyed.centroid) < 0.5);  // dropped
+
+    // Pinned, keyed at two points: frame 11 shows the point between them, and I keys that point.
+    const std::uint32_t id = doc.shown().layers[0].id;
+    doc.edit_keys("Pins", [&](HighlightDocument& d) {
+      HighlightLayer& l = d.layers[0];
+      l.anchor_mode = AnchorMode::Surface;
+      l.anchor = SurfacePoint{100, 0.3f, 0.3f};
+      l.keys.pin = {{1, SurfacePoint{100, 0.3f, 0.3f}}, {21, SurfacePoint{900, 0.3f, 0.3f}}};
+    });
+    doc.set_frame(11);
+    const std::optional<SurfacePoint> between = doc.shown().layers[0].anchor;
+    QVERIFY(between && !(*between == SurfacePoint{100, 0.3f, 0.3f}));
+    QVERIFY(!doc.shown().layers[0].pin_segment.has_value());
+    const Blob shown = green_blob(f.grab());
+    doc.insert_keys("Key", {ChannelId::pin(id)});
+    QCOMPARE(key_frames(doc.highlights(), ChannelId::pin(id)), (std::vector<int>{1, 11, 21}));
+    QVERIFY(doc.highlights().layers[0].keys.pin[1].value == *between);
+    QVERIFY(distance(green_blob(f.grab()).centroid, shown.centroid) < 1.0);
   }
 
   void keyedShotKeepsItsKeysThroughAnEditAndASave() {

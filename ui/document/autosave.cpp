@@ -10,6 +10,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRandomGenerator>
 #include <QStandardPaths>
 
 #include "glint/geometry/atomic_file.hpp"
@@ -18,6 +19,7 @@
 #include "glint/render/image.hpp"
 
 #include "document/studio_document.hpp"
+#include "document/texture_store.hpp"
 
 namespace glint::ui {
 
@@ -70,26 +72,35 @@ RecoveryRecord read_recovery(const std::filesystem::path& folder) {
   r.saved = QDateTime::fromString(o["saved"].toString(), Qt::ISODate);
   if (r.model.empty() || !r.model.is_absolute() || r.sidecar.empty() || !r.sidecar.is_absolute())
     throw InputError(record_file.string(), "", "names no absolute model and document path");
-  for (const QJsonValue& t : o["textures"].toArray()) {
-    const std::filesystem::path file = t.toObject()["file"].toString().toStdString();
-    // Only files of the record's own folder.
-    if (file.empty() || file.has_parent_path() || file.is_absolute())
-      throw InputError(record_file.string(), "", "a texture lies outside the record's folder");
-    r.textures.push_back({t.toObject()["id"].toString().toStdString(), folder / file});
-  }
   r.document = sidecar_from_json(read_text(folder / kDocument), (folder / kDocument).string());
+  for (const QJsonValue& t : o["textures"].toArray()) {
+    const QJsonObject entry = t.toObject();
+    const std::string id = entry["id"].toString().toStdString();
+    const std::filesystem::path file = entry["file"].toString().toStdString();
+    const std::string named = entry["named"].toString().toStdString();
+    // Only files of the record's own folder.
+    if (file.has_parent_path() || file.is_absolute())
+      throw InputError(record_file.string(), "", "a texture lies outside the record's folder");
+    // A texture outside the document's folder is named by its copy here: its id again.
+    for (HighlightLayer& l : r.document.layers)
+      if (!named.empty() && l.texture == named) l.texture = id;
+    if (!file.empty()) r.textures.push_back({id, folder / file});
+  }
   return r;
 }
 
-std::vector<RecoveryRecord> orphaned_recoveries() {
+std::vector<RecoveryRecord> orphaned_recoveries(const std::filesystem::path& own) {
   std::vector<RecoveryRecord> out;
   std::error_code ec;
   const std::filesystem::path root = recovery_root();
   for (const auto& entry : std::filesystem::directory_iterator(root, ec)) {
     if (!entry.is_directory(ec)) continue;
     try {
+      if (!own.empty() && entry.path() == own) continue;
       RecoveryRecord r = read_recovery(entry.path());
-      if (!process_runs(r.pid)) out.push_back(std::move(r));
+      // A record of this process's id that is not its own folder was left by an earlier process
+      // that had the same id.
+      if (!process_runs(r.pid) || r.pid == qint64(::getpid())) out.push_back(std::move(r));
     } catch (const std::exception&) {
       // Half written or foreign: never offered.
     }
@@ -105,7 +116,13 @@ void remove_recovery(const std::filesystem::path& folder) {
 }
 
 Autosave::Autosave(StudioDocument& document, std::function<CameraState()> camera, QObject* parent)
-    : QObject(parent), document_(document), camera_(std::move(camera)) {
+    : QObject(parent),
+      document_(document),
+      camera_(std::move(camera)),
+      // The process id and a random part: a later Studio given the same id (containers reuse
+      // them) never takes the folder for its own.
+      token_(std::to_string(::getpid()) + "-"
+             + std::to_string(QRandomGenerator::system()->generate64())) {
   timer_.setInterval(interval_);
   soon_.setSingleShot(true);
   connect(&timer_, &QTimer::timeout, this, [this] {
@@ -129,7 +146,7 @@ void Autosave::set_interval(int milliseconds) {
 }
 
 std::filesystem::path Autosave::folder() const {
-  return recovery_root() / std::to_string(::getpid());
+  return recovery_root() / token_;
 }
 
 void Autosave::document_edited() {
@@ -152,19 +169,31 @@ bool Autosave::save_now() {
     if (camera_) d.camera = camera_();
     // What the model is called (a new document has no name for it yet); the record holds its path.
     d.model_file = document_.model().path.filename().string();
+    // Textures painted or imported since the last save are copied into the folder; so is any
+    // texture outside the document's folder (an imported file), whose id the document names by
+    // its copy here and the record maps back.
     QJsonArray textures;
     std::vector<std::string> written;
-    for (const HighlightLayer& l : d.layers) {
-      if (!document_.textures().unsaved(l.texture)) continue;
-      if (std::find(written.begin(), written.end(), l.texture) != written.end()) continue;
-      const Image* image = document_.textures().find(l.texture);
-      if (!image) continue;
-      const std::string name = "texture-" + std::to_string(written.size()) + ".png";
-      const std::string bytes = encode_png(*image, l.texture);
-      write_file_atomically(dir / name, [&](std::ostream& out) { out << bytes; });
-      written.push_back(l.texture);
-      textures.append(QJsonObject{{"id", QString::fromStdString(l.texture)},
-                                  {"file", QString::fromStdString(name)}});
+    for (HighlightLayer& l : d.layers) {
+      const std::string id = l.texture;
+      if (TextureStore::is_builtin(id)) continue;
+      const bool outside = TextureStore::outside_folder(id);
+      if (!document_.textures().unsaved(id) && !outside) continue;
+      const auto at = std::find(written.begin(), written.end(), id);
+      const std::string name =
+          "texture-" + std::to_string(std::size_t(at - written.begin())) + ".png";
+      if (at == written.end()) {
+        const Image* image = document_.textures().find(id);
+        if (image) {
+          const std::string bytes = encode_png(*image, id);
+          write_file_atomically(dir / name, [&](std::ostream& out) { out << bytes; });
+        }
+        written.push_back(id);
+        textures.append(QJsonObject{{"id", QString::fromStdString(id)},
+                                    {"file", image ? QString::fromStdString(name) : QString()},
+                                    {"named", outside ? QString::fromStdString(name) : QString()}});
+      }
+      if (outside) l.texture = name;
     }
     const std::string text = sidecar_to_json(d);
     write_file_atomically(dir / kDocument, [&](std::ostream& out) { out << text; });

@@ -6,10 +6,10 @@
 // crashed) is offered for restoring at the next start.
 //
 // The recovery folder lies in Studio's data folder (`recovery/`; GLINT_RECOVERY_DIR replaces it):
-// one folder per running Studio, named by its process id, holding `record.json` (the model, where
-// the document saves, when it was written, which textures), `document.glint.json` and the
-// textures as PNG files. Every file is written atomically; a folder without a readable record is
-// never offered.
+// one folder per running Studio, named by its process id and a random token, holding `record.json`
+// (the model, where the document saves, when it was written, which textures), `document.glint.json`
+// and the textures as PNG files. Every file is written atomically; a folder without a readable
+// record is never offered.
 
 #include <filesystem>
 #include <functional>
@@ -42,8 +42,9 @@ struct RecoveryRecord {
 };
 
 std::filesystem::path recovery_root();
-// Records of Studios that no longer run, newest first; unreadable folders are skipped.
-std::vector<RecoveryRecord> orphaned_recoveries();
+// Records of Studios that no longer run, newest first; unreadable folders and `own` (this
+// Studio's folder) are skipped.
+std::vector<RecoveryRecord> orphaned_recoveries(const std::filesystem::path& own = {});
 // Reads one record folder; throws InputError naming the file and the reason.
 RecoveryRecord read_recovery(const std::filesystem::path& folder);
 void remove_recovery(const std::filesystem::path& folder);
@@ -73,8 +74,9 @@ class Autosave : public QObject {
 
   StudioDocument& document_;
   std::function<CameraState()> camera_;
-  QTimer timer_;  // the periodic save
-  QTimer soon_;   // the save after an edit, no earlier than the interval allows
+  std::string token_;  // the folder's name
+  QTimer timer_;       // the periodic save
+  QTimer soon_;        // the save after an edit, no earlier than the interval allows
   int interval_ = kIntervalMs;
   std::optional<QDateTime> last_;
   bool dirty_ = false;

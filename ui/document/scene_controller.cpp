@@ -97,11 +97,12 @@ void SceneController::prepare_frame() {
   const HighlightDocument& shown = filter_.only_layer ? filtered_ : document_.shown();
   const HighlightDocument& keyed = filter_.only_layer ? filtered_ : document_.highlights();
   TextureStore& textures = document_.textures();
-  const ShotScene::Frame& f =
-      scene_->prepare(keyed, shown, document_.frame(), camera_state(renderer_->camera()),
-                      renderer_->viewer(), [&](const std::string& id) {
-                        return TextureRef{textures.find(id), textures.version(id)};
-                      });
+  const ShotScene::Frame& f = scene_->prepare(
+      keyed, shown, document_.frame(), camera_state(renderer_->camera()), renderer_->viewer(),
+      [&](const std::string& id) {
+        return TextureRef{textures.find(id), textures.version(id)};
+      },
+      !filter_.only_layer && !document_.changed_since_key().empty());
   solved_ = f.solved;
   stats_.searched = f.searched;
   stats_.search_ms = f.search_ms;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <system_error>
 
+#include "glint/geometry/closest_point.hpp"
 #include "glint/geometry/document_at_frame.hpp"
 #include "glint/geometry/error.hpp"
 #include "glint/geometry/file_set.hpp"
@@ -59,6 +60,23 @@ const HighlightLayer* StudioDocument::layer(int index) const {
 
 void StudioDocument::refresh_shown() {
   shown_document_ = document_at_frame(highlights_, frame());
+  // A pinned layer between two pin keys: its point as the solver places it (the surface point
+  // nearest the blend), so that the fields, I and a drag start from what is shown.
+  if (model_)
+    for (HighlightLayer& l : shown_document_.layers) {
+      if (!l.pin_segment || !l.anchor) continue;
+      const TriangleMesh& m = surface().mesh();
+      const auto position = [&](const SurfacePoint& p) -> std::optional<glm::dvec3> {
+        if (p.face >= m.face_count()) return std::nullopt;
+        const glm::uvec3 t = m.triangles[p.face];
+        const glm::dvec3 p0 = m.positions[t.x], p1 = m.positions[t.y], p2 = m.positions[t.z];
+        return p0 + double(p.alpha) * (p1 - p0) + double(p.beta) * (p2 - p0);
+      };
+      const auto from = position(*l.anchor), to = position(l.pin_segment->to);
+      if (from && to && l.pin_segment->progress > 0)
+        l.anchor = closest_surface_point(m, glm::mix(*from, *to, double(l.pin_segment->progress)));
+      l.pin_segment.reset();
+    }
   for (const ChannelId& c : unkeyed_)
     copy_value(unkeyed_values_, shown_document_, c);
 }
@@ -74,6 +92,14 @@ void StudioDocument::set_frame(int frame) {
   Q_EMIT changed();
 }
 
+bool StudioDocument::drop_changes_since_key() {
+  if (unkeyed_.empty()) return false;
+  unkeyed_.clear();
+  refresh_shown();
+  Q_EMIT changed();
+  return true;
+}
+
 void StudioDocument::set_auto_key(bool on) {
   auto_key_ = on;
 }
@@ -82,7 +108,21 @@ bool StudioDocument::changed_since_key(const ChannelId& channel) const {
   return std::find(unkeyed_.begin(), unkeyed_.end(), channel) != unkeyed_.end();
 }
 
+void StudioDocument::keep_pins(HighlightDocument& after) const {
+  // A layer pinned to the surface always has its point (the sidecar refuses one without): the
+  // point it shows now, else it follows the light again.
+  for (HighlightLayer& l : after.layers) {
+    if (l.anchor_mode != AnchorMode::Surface || l.anchor || !l.keys.pin.empty()) continue;
+    const HighlightLayer* shown = find_layer(shown_document_, l.id);
+    if (shown && shown->anchor)
+      l.anchor = shown->anchor;
+    else
+      l.anchor_mode = AnchorMode::Maximum;
+  }
+}
+
 void StudioDocument::push(const QString& name, HighlightDocument after) {
+  keep_pins(after);
   int layer_after = current_layer_;
   if (layer_after >= int(after.layers.size())) layer_after = int(after.layers.size()) - 1;
   undo_.push(new HighlightEditCommand(*this, name, highlights_, current_layer_, std::move(after),
@@ -185,6 +225,7 @@ void StudioDocument::set_shown_maxima(std::function<std::optional<SurfacePoint>(
 void StudioDocument::begin_interaction() {
   interaction_ = next_interaction_++;
   interaction_index_ = undo_.index();
+  interaction_frame_ = frame();
   interaction_unkeyed_ = unkeyed_;
   interaction_unkeyed_values_ = unkeyed_values_;
 }
@@ -204,8 +245,14 @@ void StudioDocument::cancel_interaction() {
       keep_unkeyed_ = false;
     }
   }
-  unkeyed_ = std::move(interaction_unkeyed_);
-  unkeyed_values_ = std::move(interaction_unkeyed_values_);
+  // The changes since the key of the frame the interaction began on; on another frame (the
+  // timeline moved during the drag) there are none to bring back.
+  if (frame() == interaction_frame_) {
+    unkeyed_ = std::move(interaction_unkeyed_);
+    unkeyed_values_ = std::move(interaction_unkeyed_values_);
+  } else {
+    unkeyed_.clear();
+  }
   refresh_shown();
   Q_EMIT changed();
 }

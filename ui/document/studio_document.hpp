@@ -59,6 +59,8 @@ class StudioDocument : public QObject {
   // Keyed channels changed on this frame and not keyed (shown in orange, keyed by insert_keys).
   const std::vector<ChannelId>& changed_since_key() const { return unkeyed_; }
   bool changed_since_key(const ChannelId& channel) const;
+  // Drops the changes since the key (what Undo does first while there are any); false if none.
+  bool drop_changes_since_key();
   // Keys the channels on the current frame with the values shown; one undo step.
   void insert_keys(const QString& name, const std::vector<ChannelId>& channels);
   // Keys the camera on the current frame as the view shows it; one undo step.
@@ -118,6 +120,7 @@ class StudioDocument : public QObject {
  private:
   void emit_modified();
   void push(const QString& name, HighlightDocument after);
+  void keep_pins(HighlightDocument& after) const;
   void refresh_shown();
 
   std::unique_ptr<LoadedModel> model_;
@@ -134,6 +137,7 @@ class StudioDocument : public QObject {
   int current_layer_ = -1;
   std::uint64_t interaction_ = 0;
   int interaction_index_ = 0;  // the undo index when the interaction began
+  int interaction_frame_ = 0;  // and the frame
   std::vector<ChannelId> interaction_unkeyed_;
   HighlightDocument interaction_unkeyed_values_;
   std::uint64_t next_interaction_ = 1;

@@ -9,6 +9,11 @@
 
 namespace glint::ui {
 
+bool TextureStore::outside_folder(const std::string& id) {
+  const std::filesystem::path relative = std::filesystem::path(id).lexically_normal();
+  return relative.empty() || relative.is_absolute() || *relative.begin() == "..";
+}
+
 bool TextureStore::is_builtin(const std::string& id) {
   return builtin_name(id).has_value();
 }

@@ -30,6 +30,9 @@ class TextureStore {
   std::uint64_t version(const std::string& id) const;
   std::filesystem::path file_for(const std::string& id) const { return base_dir_ / id; }
   static bool is_builtin(const std::string& id);
+  // An id that names a file outside the document's folder (imported from elsewhere): absolute,
+  // or leading up out of the folder.
+  static bool outside_folder(const std::string& id);
 
   // Adds or replaces an image held in memory (painted, imported); `unsaved` marks it for the next
   // save.

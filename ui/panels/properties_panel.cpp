@@ -175,6 +175,11 @@ PropertiesPanel::PropertiesPanel(StudioDocument& document, QWidget* parent)
     const AnchorMode mode = index == 1 ? AnchorMode::Surface : AnchorMode::Maximum;
     // Pinned where it shows now (the maximum it follows), so that nothing jumps.
     const std::optional<SurfacePoint> here = document_.shown_maximum(layer);
+    const HighlightLayer* current = document_.layer(layer);
+    if (mode == AnchorMode::Surface && !here && !(current && current->anchor)) {
+      refresh();  // nothing shown to pin: the layer keeps following the light
+      return;
+    }
     document_.edit_layer(layer, index == 1 ? tr("Pin Highlight") : tr("Follow the Light"),
                          [&](HighlightLayer& l) {
                            l.anchor_mode = mode;

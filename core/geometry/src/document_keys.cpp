@@ -203,7 +203,13 @@ void insert_key(HighlightDocument& keyed, const ChannelId& channel, int frame,
   if (channel.kind != Kind::Light && channel.kind != Kind::Camera
       && !find_layer(values, channel.layer))
     return;
-  if (channel.kind == Kind::Pin && !find_layer(values, channel.layer)->anchor) return;
+  if (channel.kind == Kind::Pin) {
+    // Only a layer pinned to the surface has a point to key (the sidecar refuses others).
+    const HighlightLayer* target = find_layer(keyed, channel.layer);
+    if (!find_layer(values, channel.layer)->anchor || !target
+        || target->anchor_mode != AnchorMode::Surface)
+      return;
+  }
   visit_track(keyed, channel, [&](auto& track) {
     using T = ValueOf<std::remove_reference_t<decltype(track)>>;
     Interpolation interpolation = Interpolation::Smooth;
@@ -244,6 +250,10 @@ std::vector<KeyRef> paste_keys(HighlightDocument& to, const HighlightDocument& f
       if (frame < kTimelineMinFrame || frame > kTimelineMaxFrame) return;
       auto copy = *at;
       copy.frame = int(frame);
+      if (key.channel.kind == Kind::Pin) {
+        const HighlightLayer* target = find_layer(to, key.channel.layer);
+        if (!target || target->anchor_mode != AnchorMode::Surface) return;
+      }
       const bool pasted = visit_track(to, key.channel, [&](auto& target) {
         if constexpr (std::is_same_v<std::remove_cvref_t<decltype(target)>,
                                      std::remove_cvref_t<decltype(source)>>)

@@ -12,7 +12,7 @@ ShotScene::ShotScene(const Surface& surface, const CurvatureField& curvature)
 const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
                                            const HighlightDocument& shown, int frame,
                                            const CameraState& camera, const Viewer& viewer,
-                                           const TextureLookup& textures) {
+                                           const TextureLookup& textures, bool preview) {
   if (keyed.animated()) {
     // The shot as it is rendered, seen from this camera unless the camera is keyed.
     const auto start = std::chrono::steady_clock::now();
@@ -31,6 +31,24 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
     }
     frame_.searched = shot_.frames_solved() != tracked_before_;
     tracked_before_ = shot_.frames_solved();
+    if (preview && shown.layers.size() == tracked.layers.size()) {
+      HighlightDocument still = shown;
+      for (std::size_t i = 0; i < still.layers.size(); ++i) {
+        const SolvedLayer& t = tracked.layers[i].solved;
+        if (t.found && still.layers[i].anchor_mode == AnchorMode::Maximum)
+          still.layers[i].anchor =
+              SurfacePoint{t.maximum.face, float(t.maximum.alpha), float(t.maximum.beta)};
+      }
+      const std::vector<SolvedLayer>& solved = still_.solve(still, viewer);
+      for (std::size_t i = 0; i < solved.size(); ++i) {
+        SolvedLayer s = solved[i];
+        const SolvedLayer& t = tracked.layers[i].solved;
+        if (s.found && t.found) s.automatic = tracked_frame(s.automatic, t.automatic);
+        if (s.found) s.frame = apply_offsets(s.automatic, shown.layers[i].offsets);
+        frame_.solved[i] = s;
+      }
+      frame_.searched = frame_.searched || still_.stats().searched;
+    }
     if (frame_.searched) {
       frame_.search_ms = ms_since(start);
       frame_.faces = frame_.solved_faces = 0;

@@ -10,7 +10,7 @@
 namespace glint::ui {
 
 TextureStroke::TextureStroke(StudioViewport& view, const QPointF& press)
-    : view_(view), layer_(view.document().current_layer()) {
+    : DocumentEdit(view.document()), view_(view), layer_(view.document().current_layer()) {
   move(press, {});
 }
 
@@ -43,10 +43,14 @@ void TextureStroke::release() {
     view_.document().record_texture_edit(texture_, stroke_->before(),
                                          QObject::tr("Paint on Model"));
   stroke_.reset();
+  DocumentEdit::release();
 }
 
 void TextureStroke::cancel() {
-  if (!stroke_) return;
+  if (!stroke_) {
+    DocumentEdit::cancel();
+    return;
+  }
   StudioDocument& doc = view_.document();
   if (Image* image = doc.textures().editable(texture_)) {
     *image = stroke_->before();
@@ -54,6 +58,7 @@ void TextureStroke::cancel() {
     doc.notify_texture_changed(texture_);
   }
   stroke_.reset();
+  DocumentEdit::cancel();  // a built-in made paintable for the stroke goes back too
 }
 
 QString TextureStroke::name() const {

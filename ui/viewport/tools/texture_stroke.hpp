@@ -1,7 +1,7 @@
 #pragma once
 // Painting into the current layer's texture on the model, through its projector (a built-in
-// texture becomes a painted copy first). The stroke is one undo step at the release; Esc puts the
-// texture's pixels back.
+// texture becomes a painted copy first, in the same interaction). The stroke is one undo step at
+// the release; Esc puts the texture's pixels back and the layer's texture with them.
 
 #include <memory>
 #include <string>
@@ -13,7 +13,7 @@ namespace glint::ui {
 
 class StudioViewport;
 
-class TextureStroke : public Interaction {
+class TextureStroke : public DocumentEdit {
  public:
   TextureStroke(StudioViewport& view, const QPointF& press);
   void move(const QPointF& p, Qt::KeyboardModifiers modifiers) override;

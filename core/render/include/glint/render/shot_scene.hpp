@@ -29,9 +29,12 @@ class ShotScene {
 
   // `keyed` with its keys and `shown` the still document of `frame` (the same layers); `camera`
   // and `viewer` what the view looks from. `shown` must outlive the returned layers.
+  // `preview`: `shown` holds values the keys do not (Studio's changes since the key): the frame is
+  // solved from `shown` itself, each layer following the maximum its tracked frame shows and
+  // turned as the tracking turns it, so that the change is seen at once.
   const Frame& prepare(const HighlightDocument& keyed, const HighlightDocument& shown, int frame,
                        const CameraState& camera, const Viewer& viewer,
-                       const TextureLookup& textures);
+                       const TextureLookup& textures, bool preview = false);
   // Drops the still document's cached search (the result is the same with or without it).
   void reset() { still_.reset(); }
   // Tracks further frames of the keyed document last prepared, for about `budget_ms` at most;
