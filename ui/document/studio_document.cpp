@@ -65,16 +65,7 @@ void StudioDocument::refresh_shown() {
   if (model_)
     for (HighlightLayer& l : shown_document_.layers) {
       if (!l.pin_segment || !l.anchor) continue;
-      const TriangleMesh& m = surface().mesh();
-      const auto position = [&](const SurfacePoint& p) -> std::optional<glm::dvec3> {
-        if (p.face >= m.face_count()) return std::nullopt;
-        const glm::uvec3 t = m.triangles[p.face];
-        const glm::dvec3 p0 = m.positions[t.x], p1 = m.positions[t.y], p2 = m.positions[t.z];
-        return p0 + double(p.alpha) * (p1 - p0) + double(p.beta) * (p2 - p0);
-      };
-      const auto from = position(*l.anchor), to = position(l.pin_segment->to);
-      if (from && to && l.pin_segment->progress > 0)
-        l.anchor = closest_surface_point(m, glm::mix(*from, *to, double(l.pin_segment->progress)));
+      l.anchor = pinned_between(surface().mesh(), *l.anchor, *l.pin_segment);
       l.pin_segment.reset();
     }
   for (const ChannelId& c : unkeyed_)

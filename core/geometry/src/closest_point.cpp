@@ -51,4 +51,19 @@ SurfacePoint closest_surface_point(const TriangleMesh& mesh, const glm::dvec3& p
   return best;
 }
 
+std::optional<glm::dvec3> surface_position(const TriangleMesh& mesh, const SurfacePoint& point) {
+  if (point.face >= mesh.face_count()) return std::nullopt;
+  const glm::uvec3 t = mesh.triangles[point.face];
+  const glm::dvec3 p0 = mesh.positions[t.x], p1 = mesh.positions[t.y], p2 = mesh.positions[t.z];
+  return p0 + double(point.alpha) * (p1 - p0) + double(point.beta) * (p2 - p0);
+}
+
+SurfacePoint pinned_between(const TriangleMesh& mesh, const SurfacePoint& from,
+                            const PinSegment& segment) {
+  const std::optional<glm::dvec3> a = surface_position(mesh, from);
+  const std::optional<glm::dvec3> b = surface_position(mesh, segment.to);
+  if (!a || !b || !(segment.progress > 0)) return from;
+  return closest_surface_point(mesh, glm::mix(*a, *b, double(segment.progress)));
+}
+
 }  // namespace glint

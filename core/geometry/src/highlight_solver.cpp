@@ -22,11 +22,7 @@ void HighlightSolver::reset() {
 }
 
 std::optional<glm::dvec3> HighlightSolver::position_of(const SurfacePoint& p) const {
-  const TriangleMesh& m = surface_.mesh();
-  if (p.face >= m.face_count()) return std::nullopt;
-  const glm::uvec3 t = m.triangles[p.face];
-  const glm::dvec3 p0 = m.positions[t.x], p1 = m.positions[t.y], p2 = m.positions[t.z];
-  return p0 + double(p.alpha) * (p1 - p0) + double(p.beta) * (p2 - p0);
+  return surface_position(surface_.mesh(), p);
 }
 
 namespace {
@@ -77,13 +73,11 @@ std::optional<IntensityMaximum> HighlightSolver::pinned_point(const HighlightLay
   if (!layer.anchor) return std::nullopt;
   const std::optional<glm::dvec3> from = position_of(*layer.anchor);
   if (!from) return std::nullopt;
-  SurfacePoint at = *layer.anchor;
-  if (layer.pin_segment && layer.pin_segment->progress > 0) {
-    // Between two keys: the surface point nearest the blend of their positions.
-    if (const std::optional<glm::dvec3> to = position_of(layer.pin_segment->to))
-      at = closest_surface_point(surface_.mesh(),
-                                 glm::mix(*from, *to, double(layer.pin_segment->progress)));
-  }
+  // Between two keys: the surface point nearest the blend of their positions.
+  const SurfacePoint at = layer.pin_segment
+                              ? pinned_between(surface_.mesh(), *layer.anchor, *layer.pin_segment)
+                              : *layer.anchor;
+
   const TriangleMesh& m = surface_.mesh();
   const glm::uvec3 t = m.triangles[at.face];
   const Array<glm::vec3>& normals = surface_.vertex_normals();

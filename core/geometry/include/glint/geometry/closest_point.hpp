@@ -3,6 +3,8 @@
 // surface-anchored highlight lands between two of its keys. Every triangle is tested (the
 // nearest point of each by its Voronoi regions); ties go to the lower face.
 
+#include <optional>
+
 #include <glm/vec3.hpp>
 
 #include "glint/geometry/highlight_document.hpp"
@@ -16,5 +18,13 @@ glm::dvec2 closest_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const g
 
 // Requires a mesh with at least one face.
 SurfacePoint closest_surface_point(const TriangleMesh& mesh, const glm::dvec3& p);
+
+// Where a surface point lies; none when its face is not in the mesh.
+std::optional<glm::dvec3> surface_position(const TriangleMesh& mesh, const SurfacePoint& point);
+
+// A pinned layer's point between two pin keys: the surface point nearest the blend of the two
+// keys' positions (`from` itself when either is not on the mesh or the blend has not begun).
+SurfacePoint pinned_between(const TriangleMesh& mesh, const SurfacePoint& from,
+                            const PinSegment& segment);
 
 }  // namespace glint
