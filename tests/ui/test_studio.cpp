@@ -62,6 +62,22 @@ double distance(QPointF a, QPointF b) {
   return std::hypot(a.x() - b.x(), a.y() - b.y());
 }
 
+// Two smooth keys are flat at both ends: the way from the first to the second at `frame` is
+// 3t² − 2t³.
+double smooth_between(int first, int last, int frame) {
+  const double t = double(frame - first) / double(last - first);
+  return t * t * (3 - 2 * t);
+}
+
+// For a failure message: where a highlight is and where it should be.
+QString seen_and_predicted(QPointF seen, QPointF predicted) {
+  return QString("at (%1, %2), predicted (%3, %4)")
+      .arg(seen.x())
+      .arg(seen.y())
+      .arg(predicted.x())
+      .arg(predicted.y());
+}
+
 // Pixels of the character: the toon colour is warm (red above blue), the background gradient
 // and the outlines are cool or grey.
 std::size_t model_pixels(const QImage& frame) {
@@ -505,18 +521,14 @@ class StudioTest : public QObject {
     // a straight line: it moves over the curved belly).
     QTest::mouseClick(&sheet, Qt::LeftButton, {}, QPoint(int(std::lround(sheet.x_of(12))), 8));
     QCOMPARE(doc.frame(), 12);
-    const double t = 11.0 / 23.0, s = t * t * (3 - 2 * t);
+    const double s = smooth_between(1, 24, 12);
     const ProjectorOffsets o12 = doc.shown().layers[0].offsets;
     QVERIFY(std::abs(o12.translate_u - o24.translate_u * s) < 1e-5);
     QVERIFY(std::abs(o12.translate_v - o24.translate_v * s) < 1e-5);
     const Blob at12 = green_blob(f.grab());
     const QPointF predicted = at1.centroid + (at24.centroid - at1.centroid) * s;
     QVERIFY2(distance(at12.centroid, predicted) < 4,
-             qPrintable(QString("frame 12 at (%1, %2), predicted (%3, %4)")
-                            .arg(at12.centroid.x())
-                            .arg(at12.centroid.y())
-                            .arg(predicted.x())
-                            .arg(predicted.y())));
+             qPrintable("frame 12 " + seen_and_predicted(at12.centroid, predicted)));
     // Back on frame 1 by the keyboard's Home: the first picture again.
     timeline.transport_actions()[5]->trigger();
     QCOMPARE(doc.frame(), 1);
@@ -761,14 +773,10 @@ class StudioTest : public QObject {
     QVERIFY(distance(at20.centroid, stayed.centroid) > 40);
     doc.set_frame(10);
     const Blob at10 = green_blob(f.grab());
-    const double t = 9.0 / 19.0, s = t * t * (3 - 2 * t);  // smooth keys ease
+    const double s = smooth_between(1, 20, 10);  // smooth keys ease
     const QPointF predicted = stayed.centroid + (at20.centroid - stayed.centroid) * s;
     QVERIFY2(distance(at10.centroid, predicted) < 6,
-             qPrintable(QString("frame 10 at (%1, %2), predicted (%3, %4)")
-                            .arg(at10.centroid.x())
-                            .arg(at10.centroid.y())
-                            .arg(predicted.x())
-                            .arg(predicted.y())));
+             qPrintable("frame 10 " + seen_and_predicted(at10.centroid, predicted)));
     // Saved and read back with its mode and keys.
     QVERIFY(f.window().save_as(folder / "pinned.glint.json"));
     const HighlightDocument saved = load_sidecar(folder / "pinned.glint.json");

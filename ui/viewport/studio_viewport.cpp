@@ -11,7 +11,6 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include "glint/geometry/closest_point.hpp"
 #include "glint/geometry/mesh_report.hpp"
 
 #include "document/studio_document.hpp"
