@@ -94,13 +94,7 @@ INSTANTIATE_TEST_SUITE_P(Models, SilhouetteAgainstVtk,
                          ::testing::Values("cgal/bear.off", "cgal/cow.off", "cgal/armadillo.off",
                                            "cgal/man.off", "glmark2/bunny.obj",
                                            "cgal/elephant.off"),
-                         [](const auto& param_info) {
-                           std::string name =
-                               std::filesystem::path(param_info.param).stem().string();
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+                         [](const auto& model) { return test::model_test_name(model.param); });
 
 TEST(Silhouettes, BordersAndCreasesAreAdded) {
   const Surface s(load_mesh(model_path("cgal/mannequin-devil.off")).mesh);

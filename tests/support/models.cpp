@@ -1,5 +1,7 @@
 #include "models.hpp"
 
+#include <cctype>
+
 #include <gtest/gtest.h>
 
 namespace glint::test {
@@ -21,6 +23,13 @@ const std::vector<std::string>& real_models() {
       "cgal/man.off",     "cgal/elephant.off", "cgal/mannequin-devil.off", "cgal/pig.stl",
       "glmark2/bunny.obj"};
   return models;
+}
+
+std::string model_test_name(const std::string& relative) {
+  std::string name = std::filesystem::path(relative).stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
 }
 
 }  // namespace glint::test

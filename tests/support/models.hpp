@@ -16,4 +16,8 @@ std::filesystem::path test_data_path(const std::string& relative);
 // Closed real models used across tests (name relative to the model cache).
 const std::vector<std::string>& real_models();
 
+// A test name for a model path parameter: its file stem with every other character than letters
+// and digits turned into '_' (for INSTANTIATE_TEST_SUITE_P).
+std::string model_test_name(const std::string& relative);
+
 }  // namespace glint::test

@@ -19,6 +19,7 @@ add_executable(glint_unit_tests
   test_halfway.cpp
   test_highlight_solver.cpp
   test_maximal_intensity.cpp
+  test_maxima_nearest.cpp
   test_maxima_lit_and_seen.cpp
   test_parser_findings.cpp
   test_parsers_match_openmesh.cpp

@@ -222,13 +222,7 @@ TEST_P(RealModelCulling, IsSoundAgainstBruteForce) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, RealModelCulling, ::testing::ValuesIn(test::real_models()),
-                         [](const auto& param_info) {
-                           std::string name =
-                               std::filesystem::path(param_info.param).stem().string();
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+                         [](const auto& model) { return test::model_test_name(model.param); });
 
 TEST(MaximalIntensity, FewFacesOfASphereReachTheSolve) {
   const Surface s(test::make_icosphere(6));  // 81,920 faces

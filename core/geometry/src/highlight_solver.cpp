@@ -18,7 +18,8 @@ HighlightSolver::HighlightSolver(const Surface& surface, const CurvatureField& c
       diagonal_(bounding_box(surface.mesh()).diagonal()) {}
 
 void HighlightSolver::reset() {
-  searched_for_.reset();
+  searches_.clear();
+  solved_.clear();
 }
 
 std::optional<glm::dvec3> HighlightSolver::position_of(const SurfacePoint& p) const {
@@ -40,23 +41,18 @@ bool in_footprint(const ProjectorFrame& frame, const glm::dvec3& p) {
 
 std::size_t HighlightSolver::choose(const std::vector<IntensityMaximum>& candidates,
                                     const std::vector<glm::vec2>& sizes,
-                                    const std::optional<SurfacePoint>& anchor,
                                     const std::vector<ProjectorFrame>& taken) const {
-  const std::optional<glm::dvec3> anchored = anchor ? position_of(*anchor) : std::nullopt;
-  const bool has_target = anchored.has_value();
-  const glm::dvec3 target = anchored.value_or(glm::dvec3(0.0));
-  // A strict order on the candidates, so that the choice never depends on their order: without
-  // an anchor, maxima inside a footprint another layer already shows after every free one (two
-  // layers on one model show two highlights, not one star over another); then the nearest to
-  // the anchor (or the broadest footprint), the smaller residual, the lower face.
+  // A strict order on the candidates, so that the choice never depends on their order: maxima
+  // inside a footprint another layer already shows after every free one (two layers on one model
+  // show two highlights, not one star over another); then the broadest footprint, the smaller
+  // residual, the lower face. (An anchored layer takes the maximum nearest its anchor, see
+  // MaximaFinder::nearest.)
   auto key = [&](std::size_t k) {
-    const bool covered =
-        !has_target && std::any_of(taken.begin(), taken.end(), [&](const ProjectorFrame& f) {
-          return in_footprint(f, candidates[k].position);
-        });
-    const double primary = has_target ? glm::length(candidates[k].position - target)
-                                      : -double(std::min(sizes[k].x, sizes[k].y));
-    return std::tuple(covered, primary, candidates[k].residual, candidates[k].face);
+    const bool covered = std::any_of(taken.begin(), taken.end(), [&](const ProjectorFrame& f) {
+      return in_footprint(f, candidates[k].position);
+    });
+    const double broad = -double(std::min(sizes[k].x, sizes[k].y));
+    return std::tuple(covered, broad, candidates[k].residual, candidates[k].face);
   };
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
@@ -118,63 +114,71 @@ const Array<std::uint8_t>* HighlightSolver::mask_for(std::size_t layer, const La
   return &masks_[layer];
 }
 
+void HighlightSolver::search(std::size_t i, const HighlightLayer& l,
+                             const Illumination& illumination,
+                             const std::optional<glm::dvec3>& near, double sigma, double radius) {
+  LayerSearch& s = searches_[i];
+  if (s.valid && s.illumination == illumination && s.region == l.region && s.near == near
+      && s.sigma == sigma && s.radius == radius)
+    return;
+  const auto start = std::chrono::steady_clock::now();
+  MaximaOptions options;
+  options.face_mask = mask_for(i, l.region);
+  s.maxima.clear();
+  if (near) {
+    if (auto m = finder_.nearest(surface_, illumination, *near, radius, options))
+      s.maxima.push_back(*m);
+  } else {
+    s.maxima = finder_.find(surface_, illumination, options);
+  }
+  stats_.faces += finder_.stats().faces;
+  stats_.solved += finder_.stats().solved;
+  // Every candidate's footprint size, estimated; the frame itself is built for the chosen one
+  // only (it evaluates the curvature in a ball: thousands of maxima on a raw scan).
+  ProjectorOptions projector;
+  projector.sigma = sigma;
+  projector.radius = radius;
+  s.sizes.clear();
+  for (const IntensityMaximum& m : s.maxima)
+    s.sizes.push_back(builder_.estimated_size(m, projector));
+  s.frames.assign(s.maxima.size(), std::nullopt);
+  s.valid = true;
+  s.illumination = illumination;
+  s.region = l.region;
+  s.near = near;
+  s.sigma = sigma;
+  s.radius = radius;
+  stats_.search_ms +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  stats_.searched = true;
+}
+
 const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& document,
                                                        const Viewer& viewer) {
   const std::size_t n = document.layers.size();
   const Illumination illumination{document.light, viewer};
   const double radius = projector_radius(document);
-  std::vector<LayerRegion> regions;
-  std::vector<HighlightMethod> methods;
-  std::vector<bool> pinned;
-  for (const HighlightLayer& l : document.layers) {
-    regions.push_back(l.region);
-    methods.push_back(l.method);
-    pinned.push_back(l.anchor_mode == AnchorMode::Surface);
-  }
   stats_ = {};
-  const bool same_search = searched_for_ && *searched_for_ == illumination
-                           && regions == searched_regions_ && methods == searched_methods_
-                           && pinned == searched_pinned_ && searched_sigma_ == document.sigma
-                           && searched_radius_ == radius;
+  searches_.resize(n);
+  std::vector<bool> pinned(n), searched(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const HighlightLayer& l = document.layers[i];
+    pinned[i] = l.anchor_mode == AnchorMode::Surface;
+    searched[i] = l.method == HighlightMethod::ProjectedTexture && !pinned[i];
+    if (!searched[i]) {
+      searches_[i].valid = false;
+      continue;
+    }
+    const std::optional<glm::dvec3> near = l.anchor ? position_of(*l.anchor) : std::nullopt;
+    search(i, l, illumination, near, document.sigma, radius);
+  }
   const bool same_anchors = anchors_.size() == n && [&] {
     for (std::size_t i = 0; i < n; ++i)
       if (!(anchors_[i] == document.layers[i].anchor)) return false;
     return true;
   }();
-  if (!same_search) {
-    const auto start = std::chrono::steady_clock::now();
-    maxima_.assign(n, {});
-    for (std::size_t i = 0; i < n; ++i) {
-      if (document.layers[i].method != HighlightMethod::ProjectedTexture || pinned[i]) continue;
-      MaximaOptions options;
-      options.face_mask = mask_for(i, document.layers[i].region);
-      maxima_[i] = finder_.find(surface_, illumination, options);
-      stats_.faces += finder_.stats().faces;
-      stats_.solved += finder_.stats().solved;
-    }
-    stats_.search_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    stats_.searched = true;
-    searched_for_ = illumination;
-    searched_regions_ = regions;
-    searched_methods_ = methods;
-    searched_pinned_ = pinned;
-    searched_sigma_ = document.sigma;
-    searched_radius_ = radius;
-    // Every candidate's footprint size, estimated; the frame itself is built for the chosen
-    // ones only (it evaluates the curvature in a ball: thousands of maxima on a raw scan).
-    sizes_.assign(n, {});
-    frames_.assign(n, {});
-    projector_options_ = {};
-    projector_options_.sigma = document.sigma;
-    projector_options_.radius = radius;
-    for (std::size_t i = 0; i < n; ++i) {
-      for (const IntensityMaximum& m : maxima_[i])
-        sizes_[i].push_back(builder_.estimated_size(m, projector_options_));
-      frames_[i].resize(maxima_[i].size());
-    }
-  }
-  if (!same_search || !same_anchors) {
+  if (stats_.searched || !same_anchors || solved_.size() != n || searched != searched_layers_) {
+    searched_layers_ = searched;
     // The chosen maxima; kept until the next search or anchor change. Anchored layers choose
     // first (the artist placed them), then the others in document order, each avoiding the
     // footprints already shown.
@@ -182,12 +186,19 @@ const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& 
     std::vector<ProjectorFrame> taken;
     for (const bool anchored : {true, false})
       for (std::size_t i = 0; i < n; ++i) {
-        if (maxima_[i].empty() || document.layers[i].anchor.has_value() != anchored) continue;
-        const std::size_t best = choose(maxima_[i], sizes_[i], document.layers[i].anchor, taken);
-        std::optional<ProjectorFrame>& frame = frames_[i][best];
-        if (!frame) frame = builder_.build(maxima_[i][best], projector_options_);
+        LayerSearch& s = searches_[i];
+        if (!searched[i] || s.maxima.empty() || document.layers[i].anchor.has_value() != anchored)
+          continue;
+        const std::size_t best = s.near ? 0 : choose(s.maxima, s.sizes, taken);
+        std::optional<ProjectorFrame>& frame = s.frames[best];
+        if (!frame) {
+          ProjectorOptions projector;
+          projector.sigma = document.sigma;
+          projector.radius = radius;
+          frame = builder_.build(s.maxima[best], projector);
+        }
         solved_[i].found = true;
-        solved_[i].maximum = maxima_[i][best];
+        solved_[i].maximum = s.maxima[best];
         solved_[i].automatic = *frame;
         taken.push_back(*frame);  // automatic: offsets never change a choice
       }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <omp.h>
+#include <tuple>
 
 #include <glm/geometric.hpp>
 
@@ -18,6 +19,14 @@ using Clock = std::chrono::steady_clock;
 
 bool in_mask(const MaximaOptions& o, Index f) {
   return !o.face_mask || (*o.face_mask)[f] != 0;
+}
+
+// The cluster's bounding sphere lies wholly outside the search ball (with a margin for rounding,
+// so that a face touching the ball is never skipped).
+bool outside_ball(const MaximaOptions& o, const FaceCluster& cluster) {
+  if (!o.within) return false;
+  const double reach = double(cluster.radius) + o.within->radius;
+  return glm::length(glm::dvec3(cluster.centre) - o.within->centre) > reach * (1 + 1e-6);
 }
 
 // The halfway vectors of a cluster's vertices all lie in this cone (cos_half = −1: unbounded).
@@ -202,7 +211,8 @@ void MaximaFinder::cull(const detail::MaximaFrame& frame, const FaceClusters& fc
   if (!uniform) {
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::ptrdiff_t c = 0; c < n; ++c)
-      cones_[c] = halfway_cone(illumination, fc.clusters[c]);
+      if (!outside_ball(options, fc.clusters[c]))
+        cones_[c] = halfway_cone(illumination, fc.clusters[c]);
   }
   stats_.halfway_ms = ms_since(start);
 
@@ -220,6 +230,7 @@ void MaximaFinder::cull(const detail::MaximaFrame& frame, const FaceClusters& fc
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::ptrdiff_t c = 0; c < n; ++c) {
       const FaceCluster& cluster = fc.clusters[c];
+      if (outside_ball(options, cluster)) continue;
       const NormalCone& cone = uniform ? uniform_cone : cones_[c];
       std::size_t size = cluster.last - cluster.first;
       if (options.face_mask) {
@@ -320,14 +331,76 @@ void MaximaFinder::merge_adjacent(const TriangleMesh& mesh) {
     return x.residual != y.residual ? x.residual < y.residual : x.face < y.face;
   };
   Array<Index> best(k, kNoIndex);
+  group_.resize(k);
   for (std::size_t i = 0; i < k; ++i) {
-    const Index r = root(Index(i));
+    const Index r = group_[i] = root(Index(i));
     if (best[r] == kNoIndex || better(candidates_[i], candidates_[best[r]])) best[r] = Index(i);
   }
-  maxima_.clear();
+  std::vector<Index> order;
   for (std::size_t i = 0; i < k; ++i)
-    if (best[i] != kNoIndex) maxima_.push_back(candidates_[best[i]]);
-  std::sort(maxima_.begin(), maxima_.end(), better);
+    if (best[i] != kNoIndex) order.push_back(Index(i));
+  std::sort(order.begin(), order.end(),
+            [&](Index a, Index b) { return better(candidates_[best[a]], candidates_[best[b]]); });
+  maxima_.clear();
+  maximum_group_.clear();
+  for (const Index r : order) {
+    maxima_.push_back(candidates_[best[r]]);
+    maximum_group_.push_back(r);
+  }
+}
+
+std::optional<IntensityMaximum> MaximaFinder::nearest(const Surface& surface,
+                                                      const Illumination& illumination,
+                                                      const glm::dvec3& target, double radius,
+                                                      MaximaOptions options) {
+  auto key = [&](const IntensityMaximum& m) {
+    return std::tuple(glm::length(m.position - target), m.residual, m.face);
+  };
+  MaximaStats total;
+  auto add = [&] {
+    total.faces += stats_.faces;
+    total.after_facing_test += stats_.after_facing_test;
+    total.after_direction_test += stats_.after_direction_test;
+    total.solved += stats_.solved;
+    total.accepted += stats_.accepted;
+    total.halfway_ms += stats_.halfway_ms;
+    total.cull_ms += stats_.cull_ms;
+    total.solve_ms += stats_.solve_ms;
+    total.total_ms += stats_.total_ms;
+  };
+  std::optional<IntensityMaximum> best;
+  const TriangleMesh& mesh = surface.mesh();
+  for (int attempt = 0; options.cull && radius > 0 && attempt < 3; ++attempt, radius *= 4) {
+    options.within = SearchBall{target, radius};
+    find(surface, illumination, options);
+    add();
+    // A group with a corner outside the ball may go on through faces that were not searched.
+    Array<std::uint8_t> open(candidates_.size(), 0);
+    for (std::size_t i = 0; i < candidates_.size(); ++i)
+      for (int c = 0; c < 3; ++c)
+        if (glm::length(glm::dvec3(mesh.positions[mesh.triangles[candidates_[i].face][c]]) - target)
+            > radius)
+          open[group_[i]] = 1;
+    double open_distance = radius;  // nothing not searched lies nearer
+    for (std::size_t i = 0; i < candidates_.size(); ++i)
+      if (open[group_[i]])
+        open_distance = std::min(open_distance, glm::length(candidates_[i].position - target));
+    best.reset();
+    for (std::size_t j = 0; j < maxima_.size(); ++j)
+      if (!open[maximum_group_[j]] && (!best || key(maxima_[j]) < key(*best))) best = maxima_[j];
+    if (best && glm::length(best->position - target) < open_distance) {
+      stats_ = total;
+      return best;
+    }
+  }
+  options.within.reset();
+  find(surface, illumination, options);
+  add();
+  best.reset();
+  for (const IntensityMaximum& m : maxima_)
+    if (!best || key(m) < key(*best)) best = m;
+  stats_ = total;
+  return best;
 }
 
 const std::vector<IntensityMaximum>& MaximaFinder::find(const Surface& surface,

@@ -5,9 +5,11 @@
 // outside the automatic footprints of the layers chosen before it — anchored layers
 // first, then document order — so that two layers do not stack their stars on one maximum; ties
 // broken by residual, then face), its automatic projector frame, and the frame
-// with the artist's offsets applied. The choice is a function of the document, the light and the
-// viewer only: no state from earlier calls. The search runs again only when the light, the viewer
-// or the regions change: dragging a highlight changes offsets alone and costs no search. A layer
+// with the artist's offsets applied. An anchored layer searches only near its anchor
+// (MaximaFinder::nearest finds the same maximum a full search would). The choice is a function
+// of the document, the light and the viewer only: no state from earlier calls. A layer searches
+// again only when the light, the viewer, its region or its anchor change: dragging a highlight
+// changes offsets alone and costs no search. A layer
 // pinned to the surface (AnchorMode::Surface) needs no search: it sits at its anchor (between two
 // pin keys, at the surface point nearest the blend of their positions), with the automatic
 // frame of that point, lit or not.
@@ -56,8 +58,23 @@ class HighlightSolver {
   std::optional<IntensityMaximum> pinned_point(const HighlightLayer& layer,
                                                const Illumination& lit) const;
   std::size_t choose(const std::vector<IntensityMaximum>& candidates,
-                     const std::vector<glm::vec2>& sizes, const std::optional<SurfacePoint>& anchor,
+                     const std::vector<glm::vec2>& sizes,
                      const std::vector<ProjectorFrame>& taken) const;
+
+  // One layer's search and what it depended on. A layer with an anchor on the mesh searches
+  // only near it (MaximaFinder::nearest: the one maximum it would choose from a full search).
+  struct LayerSearch {
+    bool valid = false;
+    Illumination illumination;
+    LayerRegion region;
+    std::optional<glm::dvec3> near;  // the anchor's position, when searched near it
+    double sigma = 0, radius = 0;
+    std::vector<IntensityMaximum> maxima;
+    std::vector<glm::vec2> sizes;                       // their footprints, estimated
+    std::vector<std::optional<ProjectorFrame>> frames;  // built when chosen
+  };
+  void search(std::size_t layer, const HighlightLayer& l, const Illumination& illumination,
+              const std::optional<glm::dvec3>& near, double sigma, double radius);
 
   const Surface& surface_;
   const CurvatureField& curvature_;
@@ -68,21 +85,13 @@ class HighlightSolver {
   std::vector<std::optional<SurfacePoint>> anchors_;  // what the current choice was made for
   std::vector<LayerRegion> mask_regions_;
   std::vector<Array<std::uint8_t>> masks_;
-  // What the last search depended on.
-  std::optional<Illumination> searched_for_;
-  std::vector<LayerRegion> searched_regions_;
-  std::vector<HighlightMethod> searched_methods_;
-  std::vector<bool> searched_pinned_;
+  std::vector<LayerSearch> searches_;
+  std::vector<bool> searched_layers_;  // which layers the current choice searched for
   struct Pinned {
     std::tuple<Index, double, double, double, double> key;  // face, α, β, σ, radius
     std::optional<ProjectorFrame> frame;
   };
   std::vector<Pinned> pinned_;
-  double searched_sigma_ = 0, searched_radius_ = 0;
-  std::vector<std::vector<IntensityMaximum>> maxima_;  // per layer, from the last search
-  std::vector<std::vector<glm::vec2>> sizes_;          // their footprints, estimated
-  std::vector<std::vector<std::optional<ProjectorFrame>>> frames_;  // built when chosen
-  ProjectorOptions projector_options_;
   SolveStats stats_;
 };
 

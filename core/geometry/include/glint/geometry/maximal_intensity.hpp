@@ -26,10 +26,18 @@
 
 namespace glint {
 
+// A ball the culled search is restricted to: it searches the faces of the clusters whose bounding
+// spheres meet the ball (every face with a point inside it, and some beyond) and skips the rest.
+struct SearchBall {
+  glm::dvec3 centre{0.0};
+  double radius = 0;
+};
+
 struct MaximaOptions {
   bool cull = true;                                // false: solve every face (the oracle)
   bool exact = false;                              // refine to normalize(N) = normalize(H)
   const Array<std::uint8_t>* face_mask = nullptr;  // nonzero entries: faces of the region
+  std::optional<SearchBall> within;                // culled search only
 };
 
 struct IntensityMaximum {
@@ -107,6 +115,15 @@ class MaximaFinder {
                                             const MaximaOptions& options = {});
 
   const std::vector<IntensityMaximum>& maxima() const { return maxima_; }
+  // The maximum a full search would find nearest `target` (ties: the smaller residual, then the
+  // lower face), or none when it finds none. Searched in balls around the target that grow from
+  // `radius` until the answer is certain, then over everything: a maximum found inside the ball
+  // is the nearest when every point merged into it was searched (all corners of its faces inside
+  // the ball) and nothing else found lies as near, because every face not searched lies wholly
+  // outside the ball. Stats add up over the balls.
+  std::optional<IntensityMaximum> nearest(const Surface& surface, const Illumination& illumination,
+                                          const glm::dvec3& target, double radius,
+                                          MaximaOptions options = {});
   const MaximaStats& stats() const { return stats_; }
   // Faces that reached the solve in the last call (all faces for brute force), in face order.
   const Array<Index>& solved_faces() const { return survivors_; }
@@ -125,6 +142,8 @@ class MaximaFinder {
   Array<Index> survivors_;
   std::vector<IntensityMaximum> candidates_;
   std::vector<IntensityMaximum> maxima_;
+  Array<Index> group_;          // per accepted candidate: the first candidate of its merged group
+  Array<Index> maximum_group_;  // per maximum: its group
   MaximaStats stats_;
 };
 
