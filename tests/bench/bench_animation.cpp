@@ -65,18 +65,45 @@ void BM_BakeShot(benchmark::State& state) {
   const CurvatureField& curvature = surface.curvature(CurvatureOptions{});
   const HighlightDocument d = keyed_document(1000);
   for (auto _ : state) {
-    HighlightSolver solver(surface, curvature);
+    ShotSolver solver(surface, curvature);
     std::size_t found = 0;
-    for (int f = 1; f <= 1000; ++f) {
-      const HighlightDocument at = document_at_frame(d, f);
-      for (const SolvedLayer& s : solver.solve(at, viewer_of(at.camera)))
-        found += s.found;
-    }
+    for (int f = 1; f <= 1000; ++f)
+      for (const TrackedLayer& t : solver.solve(d, f).layers)
+        found += t.solved.found;
     benchmark::DoNotOptimize(found);
   }
   state.counters["frames"] = 1000;
 }
 BENCHMARK(BM_BakeShot)->Unit(benchmark::kMillisecond);
+
+// What a jump to frame 100 costs right after an edit that changed what is tracked: the shot is
+// tracked from its first frame (a light sweeping 1° a frame, two layers on the whole model).
+// 0: the bear; 1: a raw scan of 1.2M triangles (bench_models.hpp).
+void BM_TrackShot(benchmark::State& state) {
+  const Surface surface(state.range(0) == 0 ? bench::real_model("cgal/bear.off")
+                                            : bench::million_triangle_raw_scan());
+  const CurvatureField& curvature = surface.curvature(CurvatureOptions{});
+  surface.clusters();
+  HighlightDocument d;
+  d.timeline.last = 100;
+  for (std::uint32_t id : {1u, 2u}) {
+    HighlightLayer layer;
+    layer.id = id;
+    d.layers.push_back(layer);
+  }
+  for (int f : {1, 100}) {
+    const double a = (40.0 + (f - 1)) * 3.14159265358979 / 180;
+    d.light_keys.push_back({f, {std::cos(a), 0.4, std::sin(a)}, Interpolation::Linear});
+  }
+  double searched = 0;
+  for (auto _ : state) {
+    ShotSolver solver(surface, curvature);
+    benchmark::DoNotOptimize(solver.solve(d, 100));
+    searched += double(solver.frames_solved());
+  }
+  state.counters["frames"] = searched / double(state.iterations());
+}
+BENCHMARK(BM_TrackShot)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace glint
