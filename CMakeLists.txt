@@ -29,7 +29,10 @@ set(GLINT_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/.cache/models" CACHE PATH
     "Folder with the third-party test models")
 
 add_subdirectory(core/animation)
-add_subdirectory(core/geometry)
+add_subdirectory(core/mesh)
+add_subdirectory(core/highlights)
+add_subdirectory(core/shot)
+add_subdirectory(core/io)
 if(NOT GLINT_CORE_ONLY)
   # Components must be listed: without a list, Debian's VTK drags in its Qt5 module.
   find_package(VTK 9.1 REQUIRED COMPONENTS

@@ -32,8 +32,8 @@
 #include <QToolBar>
 #include <QToolButton>
 
-#include "glint/geometry/error.hpp"
-#include "glint/geometry/sidecar.hpp"
+#include "glint/io/sidecar.hpp"
+#include "glint/mesh/error.hpp"
 #include "glint/render/image.hpp"
 
 #include "compare/compare_view.hpp"

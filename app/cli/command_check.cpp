@@ -6,13 +6,13 @@
 #include <ostream>
 #include <string>
 
-#include "glint/geometry/builtin_id.hpp"
-#include "glint/geometry/document_check.hpp"
-#include "glint/geometry/error.hpp"
-#include "glint/geometry/mesh_report.hpp"
-#include "glint/geometry/sha256.hpp"
-#include "glint/geometry/sidecar.hpp"
-#include "glint/geometry/surface.hpp"
+#include "glint/highlights/builtin_id.hpp"
+#include "glint/io/document_check.hpp"
+#include "glint/io/mesh_report.hpp"
+#include "glint/io/sha256.hpp"
+#include "glint/io/sidecar.hpp"
+#include "glint/mesh/error.hpp"
+#include "glint/mesh/surface.hpp"
 #ifdef GLINT_WITH_RENDER
 #include "glint/render/highlight_textures.hpp"
 #include "glint/render/image.hpp"

@@ -3,9 +3,9 @@
 #include <chrono>
 #include <ostream>
 
-#include "glint/geometry/atomic_file.hpp"
-#include "glint/geometry/mesh_io.hpp"
-#include "glint/geometry/surface.hpp"
+#include "glint/io/atomic_file.hpp"
+#include "glint/io/mesh_io.hpp"
+#include "glint/mesh/surface.hpp"
 
 #include "arguments.hpp"
 #include "commands.hpp"

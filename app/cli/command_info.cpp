@@ -1,7 +1,7 @@
 #include <ostream>
 
-#include "glint/geometry/mesh_report.hpp"
-#include "glint/geometry/surface.hpp"
+#include "glint/io/mesh_report.hpp"
+#include "glint/mesh/surface.hpp"
 
 #include "arguments.hpp"
 #include "commands.hpp"

@@ -18,14 +18,14 @@
 
 #include <glm/geometric.hpp>
 
-#include "glint/geometry/atomic_file.hpp"
-#include "glint/geometry/builtin_id.hpp"
-#include "glint/geometry/document_at_frame.hpp"
-#include "glint/geometry/elapsed.hpp"
-#include "glint/geometry/error.hpp"
-#include "glint/geometry/open_model.hpp"
-#include "glint/geometry/shot_solver.hpp"
+#include "glint/highlights/builtin_id.hpp"
+#include "glint/io/atomic_file.hpp"
+#include "glint/io/open_model.hpp"
+#include "glint/mesh/elapsed.hpp"
+#include "glint/mesh/error.hpp"
 #include "glint/render/highlight_textures.hpp"
+#include "glint/shot/document_at_frame.hpp"
+#include "glint/shot/shot_solver.hpp"
 
 #include "arguments.hpp"
 #include "commands.hpp"

@@ -2,10 +2,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "glint/geometry/maximal_intensity.hpp"
-#include "glint/geometry/mesh_io.hpp"
-#include "glint/geometry/mesh_report.hpp"
-#include "glint/geometry/projector.hpp"
+#include "glint/highlights/maximal_intensity.hpp"
+#include "glint/highlights/projector.hpp"
+#include "glint/io/mesh_io.hpp"
+#include "glint/io/mesh_report.hpp"
 
 #include "arguments.hpp"
 #include "commands.hpp"

@@ -6,11 +6,11 @@
 
 #include <vtkRenderer.h>
 
-#include "glint/geometry/builtin_id.hpp"
-#include "glint/geometry/elapsed.hpp"
-#include "glint/geometry/error.hpp"
-#include "glint/geometry/maximal_intensity.hpp"
-#include "glint/geometry/mesh_io.hpp"
+#include "glint/highlights/builtin_id.hpp"
+#include "glint/highlights/maximal_intensity.hpp"
+#include "glint/io/mesh_io.hpp"
+#include "glint/mesh/elapsed.hpp"
+#include "glint/mesh/error.hpp"
 #include "glint/render/camera_setup.hpp"
 #include "glint/render/highlight_textures.hpp"
 #include "glint/render/offscreen_window.hpp"

@@ -13,14 +13,14 @@
 #include <ostream>
 #include <unistd.h>
 
-#include "glint/geometry/builtin_id.hpp"
-#include "glint/geometry/document_at_frame.hpp"
-#include "glint/geometry/elapsed.hpp"
-#include "glint/geometry/toon_ramp.hpp"
+#include "glint/highlights/builtin_id.hpp"
+#include "glint/highlights/toon_ramp.hpp"
+#include "glint/mesh/elapsed.hpp"
 #include "glint/render/camera_navigation.hpp"
 #include "glint/render/offscreen_window.hpp"
 #include "glint/render/shot_scene.hpp"
 #include "glint/render/toon_renderer.hpp"
+#include "glint/shot/document_at_frame.hpp"
 
 #include "arguments.hpp"
 #include "commands.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "glint/geometry/error.hpp"
+#include "glint/mesh/error.hpp"
 #ifdef GLINT_WITH_RENDER
 #include "glint/render/display.hpp"
 #endif

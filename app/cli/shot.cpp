@@ -2,8 +2,8 @@
 
 #include <sstream>
 
-#include "glint/geometry/builtin_id.hpp"
-#include "glint/geometry/error.hpp"
+#include "glint/highlights/builtin_id.hpp"
+#include "glint/mesh/error.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "arguments.hpp"

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "glint/geometry/open_model.hpp"
+#include "glint/io/open_model.hpp"
 #include "glint/render/image.hpp"
 
 namespace glint::cli {

@@ -1,9 +1,9 @@
 #pragma once
 // The light, camera and curvature options that `probe` and `render` share.
 
-#include "glint/geometry/curvature.hpp"
-#include "glint/geometry/halfway.hpp"
-#include "glint/geometry/projector.hpp"
+#include "glint/highlights/halfway.hpp"
+#include "glint/highlights/projector.hpp"
+#include "glint/mesh/curvature.hpp"
 
 #include "arguments.hpp"
 #ifdef GLINT_WITH_RENDER

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <string>
 
-#include "glint/geometry/error.hpp"
+#include "glint/mesh/error.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 int main(int argc, char** argv) {

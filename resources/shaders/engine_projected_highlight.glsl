@@ -6,7 +6,7 @@
 //   alpha = texel.a * covered * intensity,  colour = layer colour * texel.rgb
 // over your toon colour with the layer's blend mode, on the lit side of your ramp (Glint draws
 // highlights only there). The same projection as Glint's projective_texcoord() and
-// projector_covers() (core/geometry/projector.hpp).
+// projector_covers() (core/highlights/include/glint/highlights/projector.hpp).
 vec3 glint_projected_highlight(vec3 p, vec3 n, vec3 center, vec3 right, vec3 up, vec3 look,
                                vec2 size, float depth_range) {
   vec3 d = p - center;

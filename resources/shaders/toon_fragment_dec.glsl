@@ -1,5 +1,5 @@
 // Glint toon shading, fragment stage declarations (after all of VTK's declarations).
-// Every function mirrors a CPU definition in core/geometry, which is the reference:
+// Every function mirrors a CPU definition in the core (core/mesh, core/highlights), the reference:
 //   halfway vector        halfway.hpp      halfway_vector()
 //   tangent frame         anjyo.hpp        tangent_frame_from_tensor()
 //   Anjyo operators       anjyo.hpp        anjyo_halfway(), anjyo_coverage()

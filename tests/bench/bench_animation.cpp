@@ -6,9 +6,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "glint/geometry/document_at_frame.hpp"
-#include "glint/geometry/shot_solver.hpp"
-#include "glint/geometry/surface.hpp"
+#include "glint/mesh/surface.hpp"
+#include "glint/shot/document_at_frame.hpp"
+#include "glint/shot/shot_solver.hpp"
 
 #include "bench_models.hpp"
 

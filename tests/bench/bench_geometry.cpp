@@ -2,9 +2,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "glint/geometry/mesh_io.hpp"
-#include "glint/geometry/normals.hpp"
-#include "glint/geometry/surface.hpp"
+#include "glint/io/mesh_io.hpp"
+#include "glint/mesh/normals.hpp"
+#include "glint/mesh/surface.hpp"
 
 #include "bench_models.hpp"
 

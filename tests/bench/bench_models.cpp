@@ -6,9 +6,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "glint/geometry/mesh_io.hpp"
-#include "glint/geometry/subdivision.hpp"
-#include "glint/geometry/surface.hpp"
+#include "glint/io/mesh_io.hpp"
+#include "glint/mesh/subdivision.hpp"
+#include "glint/mesh/surface.hpp"
 
 namespace glint::bench {
 

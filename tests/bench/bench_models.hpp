@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "glint/geometry/triangle_mesh.hpp"
+#include "glint/mesh/triangle_mesh.hpp"
 
 namespace glint::bench {
 

@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 #include <glm/geometric.hpp>
 
-#include "glint/geometry/maximal_intensity.hpp"
+#include "glint/highlights/maximal_intensity.hpp"
 
 #include "bench_models.hpp"
 

@@ -18,9 +18,9 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include "glint/geometry/maximal_intensity.hpp"
-#include "glint/geometry/mesh_report.hpp"
-#include "glint/geometry/projector.hpp"
+#include "glint/highlights/maximal_intensity.hpp"
+#include "glint/highlights/projector.hpp"
+#include "glint/io/mesh_report.hpp"
 #include "glint/render/camera_setup.hpp"
 #include "glint/render/highlight_textures.hpp"
 #include "glint/render/offscreen_window.hpp"

@@ -24,8 +24,8 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include "glint/geometry/elapsed.hpp"
-#include "glint/geometry/sidecar.hpp"
+#include "glint/io/sidecar.hpp"
+#include "glint/mesh/elapsed.hpp"
 #include "glint/render/camera_setup.hpp"
 #include "glint/render/offscreen_window.hpp"
 

@@ -8,7 +8,7 @@
 #include <exception>
 #include <string_view>
 
-#include "glint/geometry/error.hpp"
+#include "glint/mesh/error.hpp"
 
 namespace glint::fuzz {
 

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "glint/geometry/mesh_io.hpp"
+#include "glint/io/mesh_io.hpp"
 
 #include "fuzz_harness.hpp"
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "glint/geometry/sidecar.hpp"
+#include "glint/io/sidecar.hpp"
 
 #include "fuzz_harness.hpp"
 

@@ -8,7 +8,7 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "glint/geometry/triangle_mesh.hpp"
+#include "glint/mesh/triangle_mesh.hpp"
 #include "glint/render/image.hpp"
 
 class vtkRenderer;

@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "glint/geometry/anjyo.hpp"
+#include "glint/highlights/anjyo.hpp"
 #include "glint/render/image.hpp"
 
 #include "image_compare.hpp"

@@ -5,7 +5,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "glint/geometry/mesh_io.hpp"
+#include "glint/io/mesh_io.hpp"
 #include "glint/render/camera_navigation.hpp"
 
 #include "image_compare.hpp"

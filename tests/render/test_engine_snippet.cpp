@@ -28,8 +28,8 @@
 #include <vtkTexture.h>
 #include <vtkUniforms.h>
 
-#include "glint/geometry/sidecar.hpp"
-#include "glint/geometry/surface.hpp"
+#include "glint/io/sidecar.hpp"
+#include "glint/mesh/surface.hpp"
 #include "glint/render/camera_navigation.hpp"
 #include "glint/render/highlight_textures.hpp"
 #include "glint/render/image.hpp"

@@ -13,10 +13,10 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "glint/geometry/halfway.hpp"
-#include "glint/geometry/maximal_intensity.hpp"
-#include "glint/geometry/projector.hpp"
-#include "glint/geometry/toon_ramp.hpp"
+#include "glint/highlights/halfway.hpp"
+#include "glint/highlights/maximal_intensity.hpp"
+#include "glint/highlights/projector.hpp"
+#include "glint/highlights/toon_ramp.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "image_compare.hpp"

@@ -15,11 +15,11 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataSilhouette.h>
 
-#include "glint/geometry/error.hpp"
-#include "glint/geometry/mesh_io.hpp"
-#include "glint/geometry/mesh_report.hpp"
-#include "glint/geometry/silhouette_edges.hpp"
-#include "glint/geometry/surface.hpp"
+#include "glint/highlights/silhouette_edges.hpp"
+#include "glint/io/mesh_io.hpp"
+#include "glint/io/mesh_report.hpp"
+#include "glint/mesh/error.hpp"
+#include "glint/mesh/surface.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "image_compare.hpp"

@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "glint/geometry/document_at_frame.hpp"
-#include "glint/geometry/mesh_io.hpp"
-#include "glint/geometry/sidecar.hpp"
+#include "glint/io/mesh_io.hpp"
+#include "glint/io/sidecar.hpp"
 #include "glint/render/shot_scene.hpp"
+#include "glint/shot/document_at_frame.hpp"
 
 #include "models.hpp"
 

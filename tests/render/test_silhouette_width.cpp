@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <vtkCamera.h>
 
-#include "glint/geometry/mesh_io.hpp"
+#include "glint/io/mesh_io.hpp"
 
 #include "models.hpp"
 #include "scene_fixture.hpp"

@@ -11,9 +11,9 @@
 
 #include <gtest/gtest.h>
 
-#include "glint/geometry/maximal_intensity.hpp"
-#include "glint/geometry/mesh_io.hpp"
-#include "glint/geometry/projector.hpp"
+#include "glint/highlights/maximal_intensity.hpp"
+#include "glint/highlights/projector.hpp"
+#include "glint/io/mesh_io.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "image_compare.hpp"

@@ -2,7 +2,7 @@
 // Meshes of shapes whose curvature, normals and maximal-intensity points have closed forms.
 // Vertices lie exactly on the surface; triangles wind counter-clockwise seen from outside.
 
-#include "glint/geometry/triangle_mesh.hpp"
+#include "glint/mesh/triangle_mesh.hpp"
 
 namespace glint::test {
 

@@ -5,7 +5,7 @@
 #include <QTest>
 #include <QWheelEvent>
 
-#include "glint/geometry/mesh_io.hpp"
+#include "glint/io/mesh_io.hpp"
 
 #include "shapes.hpp"
 

@@ -30,10 +30,10 @@
 #include <QVBoxLayout>
 #include <glm/geometric.hpp>
 
-#include "glint/geometry/document_keys.hpp"
-#include "glint/geometry/mesh_io.hpp"
-#include "glint/geometry/sidecar.hpp"
+#include "glint/io/mesh_io.hpp"
+#include "glint/io/sidecar.hpp"
 #include "glint/render/highlight_textures.hpp"
+#include "glint/shot/document_keys.hpp"
 
 #include "compare/compare_view.hpp"
 #include "document/autosave.hpp"

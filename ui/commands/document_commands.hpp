@@ -7,7 +7,7 @@
 
 #include <QUndoCommand>
 
-#include "glint/geometry/highlight_document.hpp"
+#include "glint/highlights/highlight_document.hpp"
 #include "glint/render/image.hpp"
 
 namespace glint::ui {

@@ -13,9 +13,9 @@
 #include <QRandomGenerator>
 #include <QStandardPaths>
 
-#include "glint/geometry/atomic_file.hpp"
-#include "glint/geometry/error.hpp"
-#include "glint/geometry/sidecar.hpp"
+#include "glint/io/atomic_file.hpp"
+#include "glint/io/sidecar.hpp"
+#include "glint/mesh/error.hpp"
 #include "glint/render/image.hpp"
 
 #include "document/studio_document.hpp"

@@ -21,7 +21,7 @@
 #include <QObject>
 #include <QTimer>
 
-#include "glint/geometry/highlight_document.hpp"
+#include "glint/highlights/highlight_document.hpp"
 
 namespace glint::ui {
 

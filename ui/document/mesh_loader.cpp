@@ -4,7 +4,7 @@
 #include <QElapsedTimer>
 #include <QThreadPool>
 
-#include "glint/geometry/error.hpp"
+#include "glint/mesh/error.hpp"
 
 namespace glint::ui {
 

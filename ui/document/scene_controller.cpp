@@ -4,7 +4,7 @@
 
 #include <vtkRenderer.h>
 
-#include "glint/geometry/builtin_id.hpp"
+#include "glint/highlights/builtin_id.hpp"
 #include "glint/render/camera_navigation.hpp"
 #include "glint/render/document_layers.hpp"
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <system_error>
 
-#include "glint/geometry/closest_point.hpp"
-#include "glint/geometry/document_at_frame.hpp"
-#include "glint/geometry/error.hpp"
-#include "glint/geometry/file_set.hpp"
-#include "glint/geometry/sidecar.hpp"
+#include "glint/io/file_set.hpp"
+#include "glint/io/sidecar.hpp"
+#include "glint/mesh/closest_point.hpp"
+#include "glint/mesh/error.hpp"
+#include "glint/shot/document_at_frame.hpp"
 
 #include "commands/document_commands.hpp"
 
@@ -65,7 +65,8 @@ void StudioDocument::refresh_shown() {
   if (model_)
     for (HighlightLayer& l : shown_document_.layers) {
       if (!l.pin_segment || !l.anchor) continue;
-      l.anchor = pinned_between(surface().mesh(), *l.anchor, *l.pin_segment);
+      l.anchor =
+          pinned_between(surface().mesh(), *l.anchor, l.pin_segment->to, l.pin_segment->progress);
       l.pin_segment.reset();
     }
   for (const ChannelId& c : unkeyed_)

@@ -19,9 +19,9 @@
 #include <QString>
 #include <QUndoStack>
 
-#include "glint/geometry/document_keys.hpp"
-#include "glint/geometry/highlight_document.hpp"
-#include "glint/geometry/open_model.hpp"
+#include "glint/highlights/highlight_document.hpp"
+#include "glint/io/open_model.hpp"
+#include "glint/shot/document_keys.hpp"
 
 #include "document/texture_store.hpp"
 

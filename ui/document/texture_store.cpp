@@ -3,8 +3,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "glint/geometry/builtin_id.hpp"
-#include "glint/geometry/error.hpp"
+#include "glint/highlights/builtin_id.hpp"
+#include "glint/mesh/error.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 namespace glint::ui {

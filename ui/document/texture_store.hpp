@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "glint/geometry/file_set.hpp"
+#include "glint/io/file_set.hpp"
 #include "glint/render/image.hpp"
 
 namespace glint::ui {

@@ -13,7 +13,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include "glint/geometry/error.hpp"
+#include "glint/mesh/error.hpp"
 
 #include "commands/document_commands.hpp"
 #include "document/studio_document.hpp"

@@ -13,9 +13,9 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
-#include "glint/geometry/builtin_id.hpp"
-#include "glint/geometry/document_channels.hpp"
+#include "glint/highlights/builtin_id.hpp"
 #include "glint/render/highlight_textures.hpp"
+#include "glint/shot/document_channels.hpp"
 
 #include "document/studio_document.hpp"
 #include "panels/widgets.hpp"

@@ -8,7 +8,7 @@
 
 #include <QWidget>
 
-#include "glint/geometry/highlight_document.hpp"
+#include "glint/highlights/highlight_document.hpp"
 
 #include "viewport/studio_viewport.hpp"
 

@@ -14,8 +14,8 @@
 #include <QVBoxLayout>
 #include <glm/geometric.hpp>
 
-#include "glint/geometry/builtin_id.hpp"
-#include "glint/geometry/toon_ramp.hpp"
+#include "glint/highlights/builtin_id.hpp"
+#include "glint/highlights/toon_ramp.hpp"
 
 #include "document/studio_document.hpp"
 #include "panels/widgets.hpp"

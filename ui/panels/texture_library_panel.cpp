@@ -11,8 +11,8 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
-#include "glint/geometry/builtin_id.hpp"
-#include "glint/geometry/error.hpp"
+#include "glint/highlights/builtin_id.hpp"
+#include "glint/mesh/error.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "document/studio_document.hpp"

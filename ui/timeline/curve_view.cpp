@@ -8,7 +8,7 @@
 #include <QPainter>
 #include <QPainterPath>
 
-#include "glint/geometry/document_channels.hpp"
+#include "glint/shot/document_channels.hpp"
 
 #include "document/studio_document.hpp"
 #include "timeline/dope_sheet.hpp"

@@ -9,7 +9,7 @@
 
 #include <QWidget>
 
-#include "glint/geometry/document_keys.hpp"
+#include "glint/shot/document_keys.hpp"
 
 namespace glint::ui {
 

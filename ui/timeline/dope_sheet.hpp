@@ -12,7 +12,7 @@
 #include <QPoint>
 #include <QWidget>
 
-#include "glint/geometry/document_keys.hpp"
+#include "glint/shot/document_keys.hpp"
 
 namespace glint::ui {
 

@@ -3,7 +3,7 @@
 #include <QVariant>
 #include <QWidget>
 
-#include "glint/geometry/document_channels.hpp"
+#include "glint/shot/document_channels.hpp"
 
 #include "document/studio_document.hpp"
 

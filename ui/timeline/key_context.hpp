@@ -9,7 +9,7 @@
 
 #include <QString>
 
-#include "glint/geometry/document_keys.hpp"
+#include "glint/shot/document_keys.hpp"
 
 class QWidget;
 

@@ -10,7 +10,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "glint/geometry/projector.hpp"
+#include "glint/highlights/projector.hpp"
 
 namespace glint::ui {
 

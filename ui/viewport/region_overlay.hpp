@@ -4,8 +4,8 @@
 
 #include <vtkSmartPointer.h>
 
-#include "glint/geometry/highlight_document.hpp"
-#include "glint/geometry/surface.hpp"
+#include "glint/highlights/highlight_document.hpp"
+#include "glint/mesh/surface.hpp"
 
 class vtkActor;
 class vtkPolyData;

@@ -11,7 +11,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include "glint/geometry/mesh_report.hpp"
+#include "glint/io/mesh_report.hpp"
 
 #include "document/studio_document.hpp"
 #include "viewport/tools/camera_drag.hpp"

@@ -15,7 +15,7 @@
 
 #include <QPointF>
 
-#include "glint/geometry/surface_pick.hpp"
+#include "glint/mesh/surface_pick.hpp"
 #include "glint/render/camera_navigation.hpp"
 
 #include "document/scene_controller.hpp"

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <png.h>
 
-#include "glint/geometry/atomic_file.hpp"
-#include "glint/geometry/error.hpp"
+#include "glint/io/atomic_file.hpp"
+#include "glint/mesh/error.hpp"
 
 namespace glint {
 

@@ -8,7 +8,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-#include "glint/geometry/anjyo.hpp"
+#include "glint/highlights/anjyo.hpp"
 
 namespace glint::detail {
 

@@ -5,8 +5,8 @@
 #include <glm/vec3.hpp>
 #include <vtkSmartPointer.h>
 
-#include "glint/geometry/array.hpp"
-#include "glint/geometry/triangle_mesh.hpp"
+#include "glint/mesh/array.hpp"
+#include "glint/mesh/triangle_mesh.hpp"
 
 class vtkPolyData;
 class vtkPoints;

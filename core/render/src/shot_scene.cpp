@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "glint/geometry/elapsed.hpp"
+#include "glint/mesh/elapsed.hpp"
 
 namespace glint {
 

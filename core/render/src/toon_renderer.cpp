@@ -27,8 +27,8 @@
 #include <vtkTexture.h>
 #include <vtkUniforms.h>
 
-#include "glint/geometry/direction_field.hpp"
-#include "glint/geometry/mesh_report.hpp"
+#include "glint/highlights/direction_field.hpp"
+#include "glint/io/mesh_report.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "polydata.hpp"

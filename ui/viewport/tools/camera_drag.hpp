@@ -1,7 +1,7 @@
 #pragma once
 // Orbit, pan and zoom with a mouse button held; Esc puts the camera back where it was.
 
-#include "glint/geometry/highlight_document.hpp"
+#include "glint/highlights/highlight_document.hpp"
 
 #include "viewport/tools/interaction.hpp"
 

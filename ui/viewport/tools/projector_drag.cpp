@@ -6,7 +6,7 @@
 #include <QObject>
 #include <glm/geometric.hpp>
 
-#include "glint/geometry/closest_point.hpp"
+#include "glint/mesh/closest_point.hpp"
 
 #include "document/studio_document.hpp"
 #include "viewport/studio_viewport.hpp"

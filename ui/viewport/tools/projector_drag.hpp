@@ -3,7 +3,7 @@
 // the surface instead), turn it about its axis (Shift: 15° steps), scale it along one axis or
 // both. Measured against the projector as it was at the press; one undo step; Esc puts it back.
 
-#include "glint/geometry/projector.hpp"
+#include "glint/highlights/projector.hpp"
 
 #include "viewport/projector_gizmo.hpp"
 #include "viewport/tools/interaction.hpp"

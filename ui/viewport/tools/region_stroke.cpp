@@ -5,7 +5,7 @@
 
 #include <QObject>
 
-#include "glint/geometry/surface_pick.hpp"
+#include "glint/mesh/surface_pick.hpp"
 
 #include "document/studio_document.hpp"
 #include "viewport/studio_viewport.hpp"

@@ -2,7 +2,7 @@
 
 #include <QObject>
 
-#include "glint/geometry/projector.hpp"
+#include "glint/highlights/projector.hpp"
 
 #include "document/studio_document.hpp"
 #include "viewport/studio_viewport.hpp"

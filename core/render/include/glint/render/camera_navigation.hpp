@@ -8,9 +8,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "glint/geometry/highlight_document.hpp"
-#include "glint/geometry/mesh_report.hpp"
-#include "glint/geometry/surface_pick.hpp"
+#include "glint/highlights/highlight_document.hpp"
+#include "glint/io/mesh_report.hpp"
+#include "glint/mesh/surface_pick.hpp"
 
 class vtkCamera;
 class vtkRenderer;

@@ -7,7 +7,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "glint/geometry/mesh_report.hpp"
+#include "glint/io/mesh_report.hpp"
 
 class vtkRenderer;
 

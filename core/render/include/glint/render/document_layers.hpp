@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "glint/geometry/highlight_solver.hpp"
+#include "glint/highlights/highlight_solver.hpp"
 #include "glint/render/render_layer.hpp"
 
 namespace glint {

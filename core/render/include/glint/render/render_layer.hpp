@@ -6,9 +6,9 @@
 
 #include <glm/vec3.hpp>
 
-#include "glint/geometry/anjyo.hpp"
-#include "glint/geometry/highlight_document.hpp"
-#include "glint/geometry/projector.hpp"
+#include "glint/highlights/anjyo.hpp"
+#include "glint/highlights/highlight_document.hpp"
+#include "glint/highlights/projector.hpp"
 #include "glint/render/image.hpp"
 
 namespace glint {

@@ -9,9 +9,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "glint/geometry/highlight_solver.hpp"
-#include "glint/geometry/shot_solver.hpp"
+#include "glint/highlights/highlight_solver.hpp"
 #include "glint/render/document_layers.hpp"
+#include "glint/shot/shot_solver.hpp"
 
 namespace glint {
 

@@ -11,10 +11,10 @@
 
 #include <vtkSmartPointer.h>
 
-#include "glint/geometry/halfway.hpp"
-#include "glint/geometry/silhouette_edges.hpp"
-#include "glint/geometry/surface.hpp"
-#include "glint/geometry/toon_ramp.hpp"
+#include "glint/highlights/halfway.hpp"
+#include "glint/highlights/silhouette_edges.hpp"
+#include "glint/highlights/toon_ramp.hpp"
+#include "glint/mesh/surface.hpp"
 #include "glint/render/render_layer.hpp"
 
 class vtkCamera;

@@ -1,0 +1,49 @@
+#pragma once
+// Object-space silhouette edges (Isenberg et al. 2003): an edge between a face turned towards the
+// viewer and one turned away, plus, on request, border edges and creases (faces meeting at more
+// than an angle). The facing test is the one vtkPolyDataSilhouette uses: for a perspective eye
+// the sign of (eye − edge midpoint)·n for each face, for an orthographic viewer of V·n. Since the
+// midpoint lies in both faces' planes, (eye − m)·n equals (eye − p)·n for any point p of the
+// face, so facing is decided once per face; only faces nearly edge-on are re-checked per edge in
+// double precision, so that the edge set matches VTK's exactly.
+//
+// Topology and creases are prepared once; each viewer change costs one pass over faces and edges.
+
+#include <cstdint>
+#include <vector>
+
+#include "glint/highlights/halfway.hpp"
+#include "glint/mesh/array.hpp"
+#include "glint/mesh/mesh_topology.hpp"
+#include "glint/mesh/triangle_mesh.hpp"
+
+namespace glint {
+
+struct SilhouetteOptions {
+  bool border_edges = false;
+  float crease_angle_degrees = 0.f;  // 0: no creases; else faces meeting at more than this
+};
+
+class SilhouetteExtractor {
+ public:
+  SilhouetteExtractor(const TriangleMesh& mesh, const MeshTopology& topology,
+                      const Array<glm::vec3>& face_normals, const SilhouetteOptions& options = {});
+
+  // The edges (vertex pairs, smaller first) for this viewer; valid until the next call.
+  const Array<glm::uvec2>& extract(const Viewer& viewer);
+
+ private:
+  bool facing_in_double(Index face, const glm::dvec3& view, bool perspective,
+                        const glm::dvec3& midpoint) const;
+
+  const TriangleMesh& mesh_;
+  Array<glm::uvec2> manifold_edges_;  // vertex pairs
+  Array<glm::uvec2> manifold_faces_;  // their two faces
+  Array<glm::uvec2> fixed_edges_;     // borders and creases: shown whatever the viewer
+  const Array<glm::vec3>& face_normals_;
+  Array<std::int8_t> facing_;  // per face: +1 towards the viewer, −1 away, 0 too close to tell
+  std::vector<Array<glm::uvec2>> thread_results_;
+  Array<glm::uvec2> result_;
+};
+
+}  // namespace glint

@@ -1,0 +1,174 @@
+#include "glint/io/mesh_io.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <span>
+
+#include <glm/geometric.hpp>
+
+#include "glint/io/atomic_file.hpp"
+#include "glint/mesh/error.hpp"
+
+#include "mesh_file_parse.hpp"
+#include "polygon_triangulation.hpp"
+
+namespace glint {
+
+const char* to_string(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::Obj:
+      return "obj";
+    case MeshFormat::Off:
+      return "off";
+    case MeshFormat::Ply:
+      return "ply";
+    case MeshFormat::Stl:
+      return "stl";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& mesh_file_extensions() {
+  static const std::vector<std::string> extensions{".obj", ".off", ".ply", ".stl"};
+  return extensions;
+}
+
+MeshFormat mesh_format_for(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".obj") return MeshFormat::Obj;
+  if (ext == ".off") return MeshFormat::Off;
+  if (ext == ".ply") return MeshFormat::Ply;
+  if (ext == ".stl") return MeshFormat::Stl;
+  throw InputError(file.string(), "",
+                   "unsupported file type '" + ext + "' (supported: .obj, .off, .ply, .stl)");
+}
+
+namespace {
+
+detail::FileLayout parse_file(std::string_view bytes, MeshFormat format, const std::string& name,
+                              detail::PolygonSoup& soup) {
+  switch (format) {
+    case MeshFormat::Obj:
+      return detail::parse_obj(bytes, name, soup);
+    case MeshFormat::Off:
+      return detail::parse_off(bytes, name, soup);
+    case MeshFormat::Ply:
+      return detail::parse_ply(bytes, name, soup);
+    case MeshFormat::Stl:
+      return detail::parse_stl(bytes, name, soup);
+  }
+  return {};
+}
+
+// Repeated corners, or an area that vanishes at double precision relative to the longest edge.
+bool is_degenerate(const Array<glm::vec3>& p, const glm::uvec3& t) {
+  if (t.x == t.y || t.y == t.z || t.z == t.x) return true;
+  const glm::dvec3 a = p[t.x], b = p[t.y], c = p[t.z];
+  const double twice_area = glm::length(glm::cross(b - a, c - a));
+  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+  return !(twice_area > 1e-12 * longest * longest);
+}
+
+}  // namespace
+
+LoadedMesh load_mesh_from_bytes(std::string_view bytes, MeshFormat format,
+                                const std::string& name) {
+  if (bytes.empty()) throw InputError(name, "", "file is empty");
+  detail::PolygonSoup soup;
+  detail::FileLayout layout = parse_file(bytes, format, name, soup);
+  if (soup.positions.empty()) throw InputError(name, "", "file holds no vertices");
+  if (soup.polygon_count() == 0) throw InputError(name, "", "file holds no faces (a point cloud?)");
+
+  LoadedMesh loaded;
+  LoadReport& report = loaded.report;
+  report.format = format;
+  report.binary = layout.binary;
+  report.warnings = std::move(layout.warnings);
+  report.polygons_read = soup.polygon_count();
+  // STL repeats every corner by value; a corner repeated there is a degenerate facet, not news.
+  if (format != MeshFormat::Stl && soup.repeated_corners > 0)
+    report.warnings.push_back(
+        std::to_string(soup.repeated_corners)
+        + " repeated corners were dropped from polygons; a polygon whose hole is joined by a cut "
+          "(corners visited twice) may triangulate wrongly");
+
+  TriangleMesh& mesh = loaded.mesh;
+  mesh.positions = std::move(soup.positions);
+  std::size_t triangles = 0;
+  for (std::size_t f = 0; f < soup.polygon_count(); ++f)
+    triangles += std::max<std::size_t>(soup.offsets[f + 1] - soup.offsets[f], 2) - 2;
+  mesh.triangles.reserve(triangles);
+  Array<glm::uvec3> pieces;
+  std::optional<std::size_t> first_degenerate;
+  for (std::size_t f = 0; f < soup.polygon_count(); ++f) {
+    const std::span<const Index> polygon(soup.corners.data() + soup.offsets[f],
+                                         soup.offsets[f + 1] - soup.offsets[f]);
+    const std::size_t removed_before = report.degenerate_faces_removed;
+    if (polygon.size() >= 3) {
+      pieces.clear();
+      detail::triangulate_polygon(polygon, mesh.positions, pieces);
+      if (polygon.size() > 3) ++report.polygons_triangulated;
+      for (const glm::uvec3& t : pieces) {
+        if (is_degenerate(mesh.positions, t))
+          ++report.degenerate_faces_removed;
+        else
+          mesh.triangles.push_back(t);
+      }
+    } else {
+      ++report.degenerate_faces_removed;  // fewer than three distinct corners
+    }
+    // The first polygon that lost a piece, wholly or in part, is the one the warning names.
+    if (report.degenerate_faces_removed > removed_before && !first_degenerate) first_degenerate = f;
+  }
+  if (mesh.triangles.empty())
+    throw InputError(name, std::string(layout.place_unit) + " " + std::to_string(soup.places[0]),
+                     "all " + std::to_string(report.polygons_read)
+                         + " faces are degenerate (repeated corners or no area), the first here");
+  if (report.degenerate_faces_removed > 0)
+    report.warnings.push_back(std::to_string(report.degenerate_faces_removed)
+                              + " degenerate faces removed (the first at " + layout.place_unit + " "
+                              + std::to_string(soup.places[*first_degenerate]) + ")");
+  return loaded;
+}
+
+LoadedMesh load_mesh(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(status)) throw InputError(name, "", "no such file");
+  if (std::filesystem::is_directory(status))
+    throw InputError(name, "", "is a folder, not a mesh file");
+  const MeshFormat format = mesh_format_for(file);
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) throw InputError(name, "", "cannot read the file size: " + ec.message());
+  if (size > kMaxMeshFileBytes)
+    throw InputError(name, "",
+                     "file is " + std::to_string(size) + " bytes; the limit is "
+                         + std::to_string(kMaxMeshFileBytes) + " bytes");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(name, "", std::string("cannot be opened: ") + std::strerror(errno));
+  Array<char> bytes(static_cast<std::size_t>(size));
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size)
+    throw InputError(name, "", "could not read the whole file");
+  return load_mesh_from_bytes(std::string_view(bytes.data(), bytes.size()), format, name);
+}
+
+void save_mesh_off(const TriangleMesh& mesh, const std::filesystem::path& file) {
+  write_file_atomically(file, [&](std::ostream& out) {
+    out << "OFF\n" << mesh.vertex_count() << ' ' << mesh.face_count() << " 0\n";
+    out.precision(9);
+    for (const glm::vec3& p : mesh.positions)
+      out << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    for (const glm::uvec3& t : mesh.triangles)
+      out << "3 " << t.x << ' ' << t.y << ' ' << t.z << '\n';
+  });
+}
+
+}  // namespace glint

@@ -1,0 +1,110 @@
+#pragma once
+// Curvature tensor per vertex (Cohen-Steiner & Morvan 2003, as used by Alliez et al. 2003):
+//
+//   T(v) = 1/|B| · Σ_e β(e) · |e ∩ B| · ē ēᵀ            (eq. 11)
+//
+// over the edges e that meet a ball B of radius r around v (reached through the surface from v),
+// β(e) the dihedral angle at e, ē the unit edge direction; eq. 12 uses |e| instead of |e ∩ B|.
+// |B| is the surface area inside B, estimated with the same clipping: each edge owns a third of
+// its two faces' areas. The tensor's eigenvalue along ē is the curvature *across* ē, so the
+// eigenvector of the largest eigenvalue is the direction of *minimum* curvature; principal
+// directions are read from T restricted to the tangent plane of the vertex normal.
+
+#include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "glint/mesh/mesh_topology.hpp"
+#include "glint/mesh/progress.hpp"
+#include "glint/mesh/triangle_mesh.hpp"
+
+namespace glint {
+
+enum class CurvatureEstimator {
+  ClippedEdges,  // eq. 11: |e ∩ B|
+  WholeEdges,    // eq. 12: |e|, cheaper
+  SmoothBall,    // eq. 11, each edge weighted by ∫ (1 − d²/r²)² along it
+};
+
+struct CurvatureOptions {
+  double radius = 0.0;         // ball radius; 0 picks kDefaultRadiusFactor × mean edge length
+  bool signed_angles = false;  // unsigned keeps W-shaped folds; signed: convex > 0, concave < 0
+  CurvatureEstimator estimator = CurvatureEstimator::SmoothBall;  // docs/mathematics.md
+
+  bool operator==(const CurvatureOptions&) const = default;
+};
+
+inline constexpr double kDefaultRadiusFactor = 2.0;
+
+double resolve_curvature_radius(const CurvatureOptions& options, double mean_edge_length);
+
+// A symmetric 3×3 tensor, already divided by |B|.
+struct SymmetricTensor {
+  float xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+};
+
+struct PrincipalCurvature {
+  float kmin = 0;
+  float kmax = 0;       // kmax ≥ kmin (signed values when the angles are signed)
+  glm::vec3 emin{0.f};  // unit, tangent; sign: its largest-magnitude component is positive
+  glm::vec3 emax{0.f};  // normal × emin, so (emin, emax, normal) is right-handed
+};
+
+// The single definition of the eigen-analysis: T restricted to the plane orthogonal to `normal`.
+PrincipalCurvature principal_curvature(const SymmetricTensor& tensor, const glm::vec3& normal);
+
+// The tensor restricted to the tangent plane, rebuilt from its analysis: κmax along emin (the
+// curvature across emin) plus κmin along emax.
+SymmetricTensor tangent_tensor(const PrincipalCurvature& p);
+
+struct CurvatureField {
+  CurvatureOptions options;
+  double radius = 0.0;  // resolved ball radius
+  Array<PrincipalCurvature> principal;
+};
+
+// `visit_order` (optional) is a spatially coherent vertex order to compute in, for cache reuse on
+// meshes stored in a scattered order; results are the same either way.
+CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshTopology& topology,
+                                 const Array<glm::vec3>& face_normals,
+                                 const Array<glm::vec3>& vertex_normals,
+                                 const CurvatureOptions& options, double mean_edge_length,
+                                 const Progress& progress = {},
+                                 const Array<Index>* visit_order = nullptr);
+
+// The tensor evaluated directly in a ball around any surface point (options.radius > 0), for
+// curvature at a scale coarser than the per-vertex field, e.g. at a highlight's size. Dihedral
+// angles are computed for the edges the ball reaches only; the per-vertex scratch is kept
+// between calls, so reuse one probe per frame.
+class CurvatureProbe {
+ public:
+  CurvatureProbe(const TriangleMesh& mesh, const MeshTopology& topology,
+                 const Array<glm::vec3>& face_normals);
+  ~CurvatureProbe();
+  CurvatureProbe(const CurvatureProbe&) = delete;
+  CurvatureProbe& operator=(const CurvatureProbe&) = delete;
+
+  // `point` lies in face `face`; `normal` is the surface normal there.
+  PrincipalCurvature at(Index face, const glm::vec3& point, const glm::vec3& normal,
+                        const CurvatureOptions& options);
+
+ private:
+  struct Scratch;
+  const TriangleMesh& mesh_;
+  const MeshTopology& topology_;
+  const Array<glm::vec3>& face_normals_;
+  std::unique_ptr<Scratch> scratch_;
+  float scratch_radius_ = 0.f;
+  CurvatureEstimator scratch_estimator_ = CurvatureEstimator::SmoothBall;
+  bool scratch_signed_ = false;
+};
+
+// Curvature at a point of face `face` with barycentric (alpha, beta) relative to its first corner:
+// the tangent tensors and normals are interpolated, then analysed, so no eigenvector signs get
+// mixed.
+PrincipalCurvature principal_curvature_at(const CurvatureField& field, const TriangleMesh& mesh,
+                                          const Array<glm::vec3>& vertex_normals, Index face,
+                                          double alpha, double beta);
+
+}  // namespace glint

@@ -1,0 +1,354 @@
+#include "glint/mesh/curvature.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <omp.h>
+#include <span>
+
+#include <glm/geometric.hpp>
+
+#include "glint/mesh/error.hpp"
+
+#include "morton_order.hpp"
+
+namespace glint {
+
+double resolve_curvature_radius(const CurvatureOptions& options, double mean_edge_length) {
+  return options.radius > 0.0 ? options.radius : kDefaultRadiusFactor * mean_edge_length;
+}
+
+namespace {
+
+// Orthonormal tangent basis for a unit normal (Duff et al. 2017), right-handed: t1 × t2 = n.
+void tangent_basis(const glm::vec3& n, glm::vec3& t1, glm::vec3& t2) {
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z);
+  const float b = n.x * n.y * a;
+  t1 = glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
+  t2 = glm::vec3(b, sign + n.y * n.y * a, -n.y);
+}
+
+float quadratic_form(const SymmetricTensor& t, const glm::vec3& u, const glm::vec3& v) {
+  return u.x * (t.xx * v.x + t.xy * v.y + t.xz * v.z) + u.y * (t.xy * v.x + t.yy * v.y + t.yz * v.z)
+         + u.z * (t.xz * v.x + t.yz * v.y + t.zz * v.z);
+}
+
+// Makes the largest-magnitude component positive, so results do not depend on the solver's sign.
+glm::vec3 canonical_sign(const glm::vec3& d) {
+  const glm::vec3 a = glm::abs(d);
+  const float lead = a.x >= a.y && a.x >= a.z ? d.x : (a.y >= a.z ? d.y : d.z);
+  return lead < 0.f ? -d : d;
+}
+
+// What the per-vertex sums need of each edge beyond its end points, computed once per pose.
+struct EdgeMeasure {
+  float beta_per_length;  // β/|e|: dihedral angle (signed or not) over length; 0 at boundary,
+                          // non-manifold and zero-length edges
+  float area;             // a third of the incident faces' areas
+};
+
+float face_area(const TriangleMesh& mesh, Index f) {
+  const glm::uvec3& t = mesh.triangles[f];
+  return 0.5f
+         * glm::length(glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
+                                  mesh.positions[t.z] - mesh.positions[t.x]));
+}
+
+float dihedral_angle(const TriangleMesh& mesh, const MeshTopology& topo,
+                     const Array<glm::vec3>& face_normals, std::size_t e, bool signed_angles) {
+  if (!topo.is_manifold(e)) return 0.f;
+  const glm::uvec2 faces = topo.edge_faces[e];
+  const glm::vec3& n1 = face_normals[faces.x];
+  const glm::vec3& n2 = face_normals[faces.y];
+  const float angle = std::atan2(glm::length(glm::cross(n1, n2)), glm::dot(n1, n2));
+  if (!signed_angles) return angle;
+  // Convex when the second face's far corner lies below the first face's plane.
+  const glm::uvec3& t = mesh.triangles[faces.y];
+  const glm::uvec2 ab = topo.edges[e];
+  const Index far = t.x != ab.x && t.x != ab.y ? t.x : (t.y != ab.x && t.y != ab.y ? t.y : t.z);
+  const float side = glm::dot(mesh.positions[far] - mesh.positions[ab.x], n1);
+  return side <= 0.f ? angle : -angle;
+}
+
+EdgeMeasure measure_edge(const TriangleMesh& mesh, const MeshTopology& topo,
+                         const Array<glm::vec3>& face_normals, std::size_t e, bool signed_angles) {
+  const glm::uvec2 faces = topo.edge_faces[e];
+  float area = face_area(mesh, faces.x);
+  if (faces.y != kNoIndex) area += face_area(mesh, faces.y);
+  const glm::uvec2 ab = topo.edges[e];
+  const float length = glm::length(mesh.positions[ab.y] - mesh.positions[ab.x]);
+  const float beta = dihedral_angle(mesh, topo, face_normals, e, signed_angles);
+  return {length > 0.f ? beta / length : 0.f, area / 3.f};
+}
+
+Array<EdgeMeasure> measure_edges(const TriangleMesh& mesh, const MeshTopology& topo,
+                                 const Array<glm::vec3>& face_normals, bool signed_angles) {
+  Array<EdgeMeasure> measures(topo.edges.size());
+  const auto ne = static_cast<std::ptrdiff_t>(topo.edges.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t e = 0; e < ne; ++e)
+    measures[e] = measure_edge(mesh, topo, face_normals, std::size_t(e), signed_angles);
+  return measures;
+}
+
+// Sums eq. 11 (or 12) over the ball around a point; one per thread, reused across balls.
+// `Measure` gives an edge's EdgeMeasure: looked up for the per-vertex field, computed on the fly
+// for single points (each edge of a ball is visited once).
+template <typename Measure>
+class BallAccumulator {
+ public:
+  BallAccumulator(const TriangleMesh& mesh, const MeshTopology& topo, Measure measure, float radius,
+                  CurvatureEstimator estimator)
+      : mesh_(mesh),
+        topo_(topo),
+        measure_(measure),
+        radius_(radius),
+        estimator_(estimator),
+        stamp_(mesh.vertex_count(), 0) {}
+
+  SymmetricTensor tensor_at(Index v) {
+    const Index seeds[1] = {v};
+    return tensor_around(mesh_.positions[v], seeds);
+  }
+
+  // The ball around any point, reached from `seeds` (vertices next to the point, treated as
+  // inside even when the ball is smaller than their distance to it).
+  SymmetricTensor tensor_around(const glm::vec3& centre, std::span<const Index> seeds) {
+    const float r2 = radius_ * radius_;
+    // Each vertex met is classified once per ball: stamp 2g marks "inside", 2g + 1 "outside".
+    generation_ += 2;
+    const std::uint32_t in = generation_, out = generation_ + 1;
+    inside_.clear();
+    for (const Index seed : seeds) {
+      if (stamp_[seed] == in) continue;
+      inside_.push_back(seed);
+      stamp_[seed] = in;
+    }
+    float xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0, area = 0;
+    // One pass grows the set of vertices in the ball that the surface connects to v (not the far
+    // side of a thin part) and sums their edges: an edge with both ends inside is counted from
+    // its smaller end, an edge leaving the ball from its inside end.
+    for (std::size_t i = 0; i < inside_.size(); ++i) {
+      const Index u = inside_[i];
+      const glm::vec3 pu = mesh_.positions[u];
+      for (Index k = topo_.vertex_offsets[u]; k < topo_.vertex_offsets[u + 1]; ++k) {
+        const Index w = topo_.vertex_neighbors[k];
+        std::uint32_t& stamp = stamp_[w];
+        if (stamp != in && stamp != out) {
+          const glm::vec3 dc = mesh_.positions[w] - centre;
+          if (glm::dot(dc, dc) <= r2) {
+            stamp = in;
+            inside_.push_back(w);
+          } else {
+            stamp = out;
+          }
+        }
+        const bool w_inside = stamp == in;
+        if (w_inside && w < u) continue;  // counted from w
+        const EdgeMeasure m = measure_(topo_.vertex_edges[k]);
+        const glm::vec3 d = mesh_.positions[w] - pu;
+        // β·|e ∩ B|·ē ēᵀ = (β/|e|)·(|e ∩ B|/|e|)·d dᵀ, and the area share scales with |e ∩ B|/|e|.
+        const float fraction = weighted_fraction(pu, d, w_inside, centre);
+        const float wb = m.beta_per_length * fraction;
+        xx += wb * d.x * d.x;
+        xy += wb * d.x * d.y;
+        xz += wb * d.x * d.z;
+        yy += wb * d.y * d.y;
+        yz += wb * d.y * d.z;
+        zz += wb * d.z * d.z;
+        area += m.area * fraction;
+      }
+    }
+    if (!(area > 0.f)) return {};
+    const float s = 1.f / area;
+    return {xx * s, xy * s, xz * s, yy * s, yz * s, zz * s};
+  }
+
+ private:
+  // The weight of an edge from `inside` (in the ball) along d, in both sums: the fraction of it
+  // inside the ball (eq. 11), 1 (eq. 12), or the mean of the smooth weight along it.
+  float weighted_fraction(const glm::vec3& inside, const glm::vec3& d, bool both_inside,
+                          const glm::vec3& centre) const {
+    switch (estimator_) {
+      case CurvatureEstimator::WholeEdges:
+        return 1.f;
+      case CurvatureEstimator::ClippedEdges:
+        return both_inside ? 1.f : clipped_fraction(inside, d, glm::dot(d, d), centre);
+      case CurvatureEstimator::SmoothBall:
+        break;
+    }
+    const float t1 = both_inside ? 1.f : clipped_fraction(inside, d, glm::dot(d, d), centre);
+    // w is a polynomial of degree 4 in t on [0, t1]: 3-point Gauss-Legendre is exact.
+    constexpr float kNode = 0.387298335f;  // sqrt(3/5) / 2
+    const float inv_r2 = 1.f / (radius_ * radius_);
+    auto w = [&](float t) {
+      const glm::vec3 x = inside + t * d - centre;
+      const float q = std::max(0.f, 1.f - glm::dot(x, x) * inv_r2);
+      return q * q;
+    };
+    return t1
+           * (5.f / 18.f * (w(t1 * (0.5f - kNode)) + w(t1 * (0.5f + kNode)))
+              + 8.f / 18.f * w(0.5f * t1));
+  }
+
+  // Fraction of the segment from `inside` (in the ball) along d that lies within the ball:
+  // the root t ∈ [0, 1] of |inside + t·d − centre|² = r².
+  float clipped_fraction(const glm::vec3& inside, const glm::vec3& d, float length2,
+                         const glm::vec3& centre) const {
+    if (!(length2 > 0.f)) return 1.f;
+    const glm::vec3 m = inside - centre;
+    const float b = glm::dot(m, d) / length2;
+    const float c = (glm::dot(m, m) - radius_ * radius_) / length2;  // ≤ 0
+    const float t = -b + std::sqrt(std::max(0.f, b * b - c));
+    return std::clamp(t, 0.f, 1.f);
+  }
+
+  const TriangleMesh& mesh_;
+  const MeshTopology& topo_;
+  Measure measure_;
+  float radius_;
+  CurvatureEstimator estimator_;
+  Array<std::uint32_t> stamp_;
+  std::uint32_t generation_ = 0;
+  Array<Index> inside_;
+};
+
+}  // namespace
+
+PrincipalCurvature principal_curvature(const SymmetricTensor& tensor, const glm::vec3& normal) {
+  const float length = glm::length(normal);
+  if (!(length > 0.f)) return {};
+  const glm::vec3 n = normal / length;
+  glm::vec3 t1, t2;
+  tangent_basis(n, t1, t2);
+  const float a = quadratic_form(tensor, t1, t1);
+  const float b = quadratic_form(tensor, t1, t2);
+  const float c = quadratic_form(tensor, t2, t2);
+  const float mean = 0.5f * (a + c);
+  const float spread = std::hypot(0.5f * (a - c), b);
+  // φ is the angle of the eigenvector of the larger eigenvalue, measured from t1.
+  const float phi = 0.5f * std::atan2(2.f * b, a - c);
+  const glm::vec3 d1 = std::cos(phi) * t1 + std::sin(phi) * t2;
+  PrincipalCurvature p;
+  p.kmax = mean + spread;  // curvature across d1, i.e. along the other eigenvector
+  p.kmin = mean - spread;  // curvature along d1
+  p.emin = canonical_sign(d1);
+  p.emax = glm::cross(n, p.emin);
+  return p;
+}
+
+SymmetricTensor tangent_tensor(const PrincipalCurvature& p) {
+  const glm::vec3& a = p.emin;
+  const glm::vec3& b = p.emax;
+  return {p.kmax * a.x * a.x + p.kmin * b.x * b.x, p.kmax * a.x * a.y + p.kmin * b.x * b.y,
+          p.kmax * a.x * a.z + p.kmin * b.x * b.z, p.kmax * a.y * a.y + p.kmin * b.y * b.y,
+          p.kmax * a.y * a.z + p.kmin * b.y * b.z, p.kmax * a.z * a.z + p.kmin * b.z * b.z};
+}
+
+CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshTopology& topology,
+                                 const Array<glm::vec3>& face_normals,
+                                 const Array<glm::vec3>& vertex_normals,
+                                 const CurvatureOptions& options, double mean_edge_length,
+                                 const Progress& progress, const Array<Index>* visit_order) {
+  CurvatureField field;
+  field.options = options;
+  field.radius = resolve_curvature_radius(options, mean_edge_length);
+  const Array<EdgeMeasure> edges =
+      measure_edges(mesh, topology, face_normals, options.signed_angles);
+  const std::size_t nv = mesh.vertex_count();
+  field.principal.resize(nv);
+
+  // Vertices are visited in a spatial order so that consecutive balls share cached edges and
+  // positions, whatever the file's vertex order; results still go to each vertex's own slot.
+  Array<Index> own_order;
+  if (!visit_order || visit_order->size() != nv) {
+    own_order = detail::morton_order(mesh.positions);
+    visit_order = &own_order;
+  }
+  const Array<Index>& order = *visit_order;
+  constexpr std::size_t kChunk = 2048;
+  const auto chunks = static_cast<std::ptrdiff_t>((nv + kChunk - 1) / kChunk);
+  std::atomic<std::size_t> done{0};
+  std::atomic<bool> cancelled{false};
+#pragma omp parallel
+  {
+    auto lookup = [&edges](Index e) { return edges[e]; };
+    BallAccumulator ball(mesh, topology, lookup, float(field.radius), options.estimator);
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t chunk = 0; chunk < chunks; ++chunk) {
+      if (cancelled.load(std::memory_order_relaxed)) continue;
+      const std::size_t first = std::size_t(chunk) * kChunk, last = std::min(nv, first + kChunk);
+      for (std::size_t i = first; i < last; ++i) {
+        const Index v = order[i];
+        field.principal[v] = principal_curvature(ball.tensor_at(v), vertex_normals[v]);
+      }
+      const std::size_t finished = done.fetch_add(last - first) + (last - first);
+      if (progress && omp_get_thread_num() == 0 && !progress(double(finished) / double(nv)))
+        cancelled = true;
+    }
+  }
+  if (cancelled) throw Cancelled();
+  if (progress) progress(1.0);
+  return field;
+}
+
+PrincipalCurvature principal_curvature_at(const CurvatureField& field, const TriangleMesh& mesh,
+                                          const Array<glm::vec3>& vertex_normals, Index face,
+                                          double alpha, double beta) {
+  const glm::uvec3& t = mesh.triangles[face];
+  const float w[3] = {float(1.0 - alpha - beta), float(alpha), float(beta)};
+  SymmetricTensor s;
+  glm::vec3 n(0.f);
+  for (int k = 0; k < 3; ++k) {
+    const SymmetricTensor q = tangent_tensor(field.principal[t[k]]);
+    s.xx += w[k] * q.xx;
+    s.xy += w[k] * q.xy;
+    s.xz += w[k] * q.xz;
+    s.yy += w[k] * q.yy;
+    s.yz += w[k] * q.yz;
+    s.zz += w[k] * q.zz;
+    n += w[k] * vertex_normals[t[k]];
+  }
+  return principal_curvature(s, n);
+}
+
+struct CurvatureProbe::Scratch {
+  struct OnTheFly {
+    const TriangleMesh* mesh;
+    const MeshTopology* topo;
+    const Array<glm::vec3>* face_normals;
+    bool signed_angles;
+    EdgeMeasure operator()(Index e) const {
+      return measure_edge(*mesh, *topo, *face_normals, e, signed_angles);
+    }
+  };
+  BallAccumulator<OnTheFly> ball;
+};
+
+CurvatureProbe::CurvatureProbe(const TriangleMesh& mesh, const MeshTopology& topology,
+                               const Array<glm::vec3>& face_normals)
+    : mesh_(mesh), topology_(topology), face_normals_(face_normals) {}
+
+CurvatureProbe::~CurvatureProbe() = default;
+
+PrincipalCurvature CurvatureProbe::at(Index face, const glm::vec3& point, const glm::vec3& normal,
+                                      const CurvatureOptions& options) {
+  const float radius = float(options.radius);
+  const CurvatureEstimator estimator = options.estimator;
+  if (!scratch_ || scratch_radius_ != radius || scratch_estimator_ != estimator
+      || scratch_signed_ != options.signed_angles) {
+    scratch_ = std::make_unique<Scratch>(Scratch{BallAccumulator<Scratch::OnTheFly>(
+        mesh_, topology_,
+        Scratch::OnTheFly{&mesh_, &topology_, &face_normals_, options.signed_angles}, radius,
+        estimator)});
+    scratch_radius_ = radius;
+    scratch_estimator_ = estimator;
+    scratch_signed_ = options.signed_angles;
+  }
+  const glm::uvec3& t = mesh_.triangles[face];
+  const Index seeds[3] = {t.x, t.y, t.z};
+  return principal_curvature(scratch_->ball.tensor_around(point, seeds), normal);
+}
+
+}  // namespace glint

@@ -1,0 +1,142 @@
+#include "glint/mesh/face_clusters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "morton_order.hpp"
+
+namespace glint {
+
+float normal_spread_tolerance(const glm::vec3& n0, const glm::vec3& n1, const glm::vec3& n2) {
+  return 1.f
+         - std::min(std::min(glm::dot(n0, n1), glm::dot(n1, n2)), std::min(glm::dot(n2, n0), 1.f));
+}
+
+namespace {
+
+Array<Index> face_order(const TriangleMesh& mesh) {
+  Array<glm::vec3> centroids(mesh.face_count());
+  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+    const glm::uvec3& t = mesh.triangles[f];
+    centroids[f] = (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.f;
+  }
+  return detail::morton_order(centroids);
+}
+
+// A cone around the normalised mean, widened a little so float rounding never makes it too tight.
+template <typename Each>
+NormalCone cone_of(Each&& each) {
+  glm::vec3 sum(0.f);
+  each([&](const glm::vec3& n) { sum += n; });
+  NormalCone cone;
+  const float length = glm::length(sum);
+  if (!(length > 0.f)) return cone;
+  cone.axis = sum / length;
+  float lowest = 1.f;
+  each([&](const glm::vec3& n) { lowest = std::min(lowest, glm::dot(n, cone.axis)); });
+  cone.cos_half = std::max(-1.f, lowest - 1e-5f);
+  cone.sin_half = std::sqrt(std::max(0.f, 1.f - cone.cos_half * cone.cos_half));
+  return cone;
+}
+
+}  // namespace
+
+namespace {
+
+// Bounds of the faces [first, last) of the cluster order.
+NormalBounds bounds_of(const FaceClusters& fc, Index first, Index last,
+                       const Array<glm::vec3>& vertex_normals) {
+  NormalBounds b;
+  b.face_normals = cone_of([&](auto&& visit) {
+    for (Index i = first; i < last; ++i)
+      visit(fc.face_normals[i]);
+  });
+  b.vertex_normals = cone_of([&](auto&& visit) {
+    for (Index i = first; i < last; ++i)
+      for (int k = 0; k < 3; ++k)
+        visit(vertex_normals[fc.triangles[i][k]]);
+  });
+  for (Index i = first; i < last; ++i) {
+    const glm::uvec3& t = fc.triangles[i];
+    b.spread_tolerance = std::max(
+        b.spread_tolerance,
+        normal_spread_tolerance(vertex_normals[t.x], vertex_normals[t.y], vertex_normals[t.z]));
+  }
+  const double cos_n = b.vertex_normals.cos_half;
+  if (cos_n > 0.0) {
+    const double q = direction_cull_margin(b.spread_tolerance) / cos_n;
+    if (q < 0.5) {
+      const double alpha = std::acos(std::min(1.0, cos_n)) + std::asin(q);
+      if (alpha < 3.0) {
+        b.direction_cos = float(std::cos(alpha));
+        b.direction_sin = float(std::sin(alpha));
+      }
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+void update_cluster_bounds(FaceClusters& fc, const TriangleMesh& mesh,
+                           const Array<glm::vec3>& face_normals,
+                           const Array<glm::vec3>& vertex_normals) {
+  const auto nf = static_cast<std::ptrdiff_t>(fc.faces.size());
+  fc.face_normals.resize(fc.faces.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < nf; ++i)
+    fc.face_normals[i] = face_normals[fc.faces[i]];
+
+  const auto ng = static_cast<std::ptrdiff_t>(fc.groups.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t g = 0; g < ng; ++g) {
+    const Index first = static_cast<Index>(std::size_t(g) * kFacesPerGroup);
+    const Index last =
+        static_cast<Index>(std::min(fc.faces.size(), std::size_t(g + 1) * kFacesPerGroup));
+    fc.groups[g] = bounds_of(fc, first, last, vertex_normals);
+  }
+
+  const auto nc = static_cast<std::ptrdiff_t>(fc.clusters.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t c = 0; c < nc; ++c) {
+    FaceCluster& cluster = fc.clusters[c];
+    cluster.bounds = bounds_of(fc, cluster.first, cluster.last, vertex_normals);
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (Index i = cluster.first; i < cluster.last; ++i)
+      for (int k = 0; k < 3; ++k) {
+        lo = glm::min(lo, mesh.positions[fc.triangles[i][k]]);
+        hi = glm::max(hi, mesh.positions[fc.triangles[i][k]]);
+      }
+    cluster.centre = 0.5f * (lo + hi);
+    float radius = 0.f;
+    for (Index i = cluster.first; i < cluster.last; ++i)
+      for (int k = 0; k < 3; ++k)
+        radius = std::max(radius, glm::length(mesh.positions[fc.triangles[i][k]] - cluster.centre));
+    cluster.radius = radius * (1.f + 1e-5f);
+  }
+}
+
+FaceClusters build_face_clusters(const TriangleMesh& mesh, const Array<glm::vec3>& face_normals,
+                                 const Array<glm::vec3>& vertex_normals) {
+  static_assert(kFacesPerCluster % kFacesPerGroup == 0, "groups must tile clusters");
+  FaceClusters fc;
+  fc.faces = face_order(mesh);
+  fc.triangles.resize(fc.faces.size());
+  for (std::size_t i = 0; i < fc.faces.size(); ++i)
+    fc.triangles[i] = mesh.triangles[fc.faces[i]];
+  for (std::size_t first = 0; first < fc.faces.size(); first += kFacesPerCluster) {
+    FaceCluster cluster;
+    cluster.first = static_cast<Index>(first);
+    cluster.last = static_cast<Index>(std::min(fc.faces.size(), first + kFacesPerCluster));
+    fc.clusters.push_back(cluster);
+  }
+  fc.groups.resize((fc.faces.size() + kFacesPerGroup - 1) / kFacesPerGroup);
+  update_cluster_bounds(fc, mesh, face_normals, vertex_normals);
+  return fc;
+}
+
+}  // namespace glint

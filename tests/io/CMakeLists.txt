@@ -1,0 +1,17 @@
+# core/io: the readers (against OpenMesh's), their findings, the sidecar, atomic file sets,
+# opening a model.
+glint_core_tests(glint_io_tests
+  test_atomic_file.cpp
+  test_bad_input.cpp
+  test_file_set.cpp
+  test_mesh_io.cpp
+  test_open_model.cpp
+  test_parser_findings.cpp
+  test_parsers_match_openmesh.cpp
+  test_sidecar.cpp
+  test_sidecar_findings.cpp
+  test_sidecar_keys.cpp
+  test_every_model.cpp
+)
+# OpenMesh's readers are the independent reference the parsers are compared with.
+target_link_libraries(glint_io_tests PRIVATE OpenMeshCore)
