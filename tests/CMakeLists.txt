@@ -9,6 +9,15 @@ add_subdirectory(shot)
 add_subdirectory(io)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
+
+# The core's rooms include one way (tests/architecture/check_rooms.py).
+add_test(NAME CoreRooms.IncludesPointDown
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_rooms.py
+                 ${PROJECT_SOURCE_DIR}/core)
+add_test(NAME CoreRooms.TheCheckFindsBreaks
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_rooms.py --self-test)
+set_tests_properties(CoreRooms.IncludesPointDown CoreRooms.TheCheckFindsBreaks
+                     PROPERTIES LABELS unit)
 if(TARGET glint_render)
   add_subdirectory(render)
 endif()
