@@ -1,10 +1,9 @@
 // The glint executable as users run it: JSON on stdout, one error line on stderr, exit codes.
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -13,35 +12,19 @@
 #include "glint/io/mesh_report.hpp"
 #include "glint/io/sidecar.hpp"
 
+#include "command_run.hpp"
 #include "models.hpp"
 #include "shapes.hpp"
 
 namespace {
 
-struct CliRun {
-  int status = -1;  // exit status; -1 when killed by a signal
-  std::string out, err;
-};
+using CliRun = glint::test::CommandRun;
 
 // `env`: variables for the command, e.g. for one that opens a window.
 CliRun run(const std::string& arguments, const std::string& env = "") {
-  const auto err_file =
-      std::filesystem::temp_directory_path() / ("glint-cli-" + std::to_string(::getpid()) + ".err");
-  const std::string command =
-      env + " " + std::string(GLINT_CLI) + " " + arguments + " 2>" + err_file.string();
-  CliRun r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  std::filesystem::remove(err_file);
-  return r;
+  return glint::test::run_command(env + " " + std::string(GLINT_CLI) + " " + arguments,
+                                  std::filesystem::temp_directory_path()
+                                      / ("glint-cli-" + std::to_string(::getpid()) + ".err"));
 }
 
 std::string model(const std::string& m) {

@@ -1,11 +1,9 @@
 // `glint render` as users run it: images of the requested size, masks that hold the highlights,
 // and one error line for bad input or a missing display.
 
-#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <utility>
 
@@ -14,34 +12,18 @@
 
 #include "glint/render/image.hpp"
 
+#include "command_run.hpp"
 #include "image_compare.hpp"
 #include "models.hpp"
 
 namespace glint::test {
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
+using CliRun = CommandRun;
 
 CliRun run(const std::string& arguments, const std::string& env = "") {
-  // One file per process: CTest runs these tests in parallel.
-  const std::string err_file =
-      test_output_path("cli-render-" + std::to_string(::getpid()) + ".err");
-  const std::string command =
-      env + " " + std::string(GLINT_CLI) + " " + arguments + " 2>" + err_file;
-  CliRun r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  return r;
+  return run_command(env + " " + std::string(GLINT_CLI) + " " + arguments,
+                     test_output_path("cli-render-" + std::to_string(::getpid()) + ".err"));
 }
 
 const std::string kBear = " --light 0.4,0.6,1 --view 0,0,1 ";

@@ -1,6 +1,6 @@
 # What every test of the core shares: closed-form shapes, the paths of the third-party models and
 # of the project's test data, and one way to build a room's test executable.
-add_library(glint_test_support STATIC shapes.cpp models.cpp)
+add_library(glint_test_support STATIC shapes.cpp models.cpp command_run.cpp)
 target_include_directories(glint_test_support PUBLIC .)
 target_link_libraries(glint_test_support PUBLIC glint::core GTest::gtest)
 target_compile_definitions(glint_test_support PUBLIC
