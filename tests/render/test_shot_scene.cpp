@@ -26,10 +26,12 @@ TEST(ShotScene, AFrameTrackedAheadIsTheFrameAskedForDirectly) {
   };
   ShotScene idle(surface, curvature);
   EXPECT_TRUE(at(idle, 1).searched);
+  // With no time to spare each call still tracks one frame: frames 2 to 95 return "more to
+  // come", the call that tracks the last frame does not.
   int slices = 0;
-  while (idle.track_ahead(5.0))
+  while (idle.track_ahead(0.0))
     ++slices;
-  EXPECT_GT(slices, 0);  // a 96-frame shot is more than one 5 ms slice
+  EXPECT_EQ(slices, shot.timeline.frame_count() - 2);
   const ShotScene::Frame late = at(idle, 90);
   EXPECT_FALSE(late.searched);  // already tracked
 

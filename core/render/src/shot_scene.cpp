@@ -73,7 +73,10 @@ bool ShotScene::track_ahead(double budget_ms) {
   const Timeline& t = last_shot_.timeline;
   const std::size_t count = std::size_t(std::max(0, t.frame_count()));
   const auto start = std::chrono::steady_clock::now();
-  while (shot_.cached_frames() < count && ms_since(start) < budget_ms)
+  const std::size_t before = shot_.cached_frames();
+  // At least one frame per call, however small the budget, so that idle calls always progress.
+  while (shot_.cached_frames() < count
+         && (shot_.cached_frames() == before || ms_since(start) < budget_ms))
     shot_.solve(last_shot_, t.first + int(shot_.cached_frames()));
   tracked_before_ = shot_.frames_solved();  // frames tracked ahead are no search of a frame shown
   return shot_.cached_frames() < count;

@@ -37,7 +37,8 @@ class ShotScene {
                        const TextureLookup& textures, bool preview = false);
   // Drops the still document's cached search (the result is the same with or without it).
   void reset() { still_.reset(); }
-  // Tracks further frames of the keyed document last prepared, for about `budget_ms` at most;
+  // Tracks further frames of the keyed document last prepared, at least one and then for about
+  // `budget_ms` at most;
   // true while frames of its shot remain. Studio calls it when idle, so that a later jump finds
   // its frame already tracked (frames are tracked in order, so one far ahead costs them all).
   bool track_ahead(double budget_ms);
