@@ -30,6 +30,7 @@ set(GLINT_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/.cache/models" CACHE PATH
 
 add_subdirectory(core/animation)
 add_subdirectory(core/mesh)
+add_subdirectory(core/character)
 add_subdirectory(core/highlights)
 add_subdirectory(core/shot)
 add_subdirectory(core/io)
@@ -37,7 +38,7 @@ if(NOT GLINT_CORE_ONLY)
   # Components must be listed: without a list, Debian's VTK drags in its Qt5 module.
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonMath
-    FiltersHybrid IOImage ImagingCore
+    FiltersHybrid IOGeometry IOImage ImagingCore
     RenderingCore RenderingOpenGL2 RenderingUI)
   add_subdirectory(core/render)
   add_subdirectory(ui)

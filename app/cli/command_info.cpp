@@ -31,6 +31,25 @@ int run_info(const Tokens& tokens, std::ostream& out) {
   j["bbox"] = {{"min", to_json(r.bbox.min)}, {"max", to_json(r.bbox.max)}};
   j["mean_edge_length"] = r.mean_edge_length;
   j["warnings"] = r.warnings;
+  if (!loaded.scene.empty()) {
+    Json parts = Json::array();
+    for (const ScenePart& part : loaded.scene.parts)
+      parts.push_back({{"mesh", part.mesh},
+                       {"material", part.material},
+                       {"node", part.node},
+                       {"faces", part.faces}});
+    j["parts"] = parts;
+    j["bones"] = loaded.scene.bones.size();
+    j["morph_targets"] = loaded.scene.morph_targets;
+    Json clips = Json::array();
+    for (const AnimationClip& clip : loaded.scene.clips)
+      clips.push_back({{"name", clip.name},
+                       {"duration_s", clip.duration_seconds()},
+                       {"ticks", clip.duration_ticks},
+                       {"ticks_per_second", clip.ticks_per_second},
+                       {"rate_from_file", clip.rate_from_file}});
+    j["clips"] = clips;
+  }
   print(out, j, args.flag("--json"));
   return 0;
 }

@@ -1,8 +1,10 @@
 # glint_io: files — the mesh readers and their byte checks, the sidecar, atomic saves of file
 # sets, checks of a document against its files, and opening a model with everything computed
-# from it. Needs glint_shot; OpenMesh (polygon helpers) and nlohmann-json. No Qt, no VTK.
+# from it; scenes (glTF, FBX, Collada, B3D) through assimp. Needs glint_shot and glint_character;
+# OpenMesh (polygon helpers), nlohmann-json and assimp. No Qt, no VTK.
 find_package(OpenMesh REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(assimp REQUIRED)
 
 glint_core_room(io
   SOURCES
@@ -17,11 +19,13 @@ glint_core_room(io
     src/ply_parse.cpp
     src/polygon_soup.cpp
     src/polygon_triangulation.cpp
+    src/scene_import.cpp
     src/sha256.cpp
     src/sidecar.cpp
     src/stl_parse.cpp
     src/text_scan.cpp
-  LINKS PUBLIC glint::shot PRIVATE OpenMeshCore nlohmann_json::nlohmann_json)
+  LINKS PUBLIC glint::shot glint::character
+  PRIVATE OpenMeshCore nlohmann_json::nlohmann_json assimp::assimp)
 
 # glint::core: every room of the core, for the renderer, Studio, the CLI and the tests.
 add_library(glint_core INTERFACE)

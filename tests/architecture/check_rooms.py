@@ -10,10 +10,11 @@ import sys
 BELOW = {
     "animation": set(),
     "mesh": set(),
+    "character": {"mesh", "animation"},
     "highlights": {"mesh", "animation"},
-    "shot": {"highlights", "mesh", "animation"},
-    "io": {"shot", "highlights", "mesh", "animation"},
-    "render": {"io", "shot", "highlights", "mesh", "animation"},
+    "shot": {"highlights", "character", "mesh", "animation"},
+    "io": {"shot", "highlights", "character", "mesh", "animation"},
+    "render": {"io", "shot", "highlights", "character", "mesh", "animation"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 

@@ -48,6 +48,35 @@ TEST(Cli, InfoReportsTheBear) {
   EXPECT_TRUE(j["warnings"].is_array());
 }
 
+TEST(Cli, InfoListsACharactersPartsBonesAndClips) {
+  // Model card of the Irrlicht ninja: 1,007 triangles in 2 meshes, 21 bones, one 300-frame clip
+  // (the file gives no rate: 25 per second is assumed and said).
+  const CliRun r = run("info " + model("irrlicht/ninja.b3d") + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["format"], "b3d");
+  EXPECT_EQ(j["faces"], 1007);
+  ASSERT_EQ(j["parts"].size(), 2u);
+  EXPECT_EQ(j["parts"][0]["faces"].get<int>() + j["parts"][1]["faces"].get<int>(), 1007);
+  EXPECT_EQ(j["parts"][0]["material"], "Material0");
+  EXPECT_EQ(j["bones"], 21);
+  EXPECT_EQ(j["morph_targets"], 0);
+  ASSERT_EQ(j["clips"].size(), 1u);
+  EXPECT_EQ(j["clips"][0]["ticks"], 300.0);
+  EXPECT_DOUBLE_EQ(j["clips"][0]["duration_s"].get<double>(), 12.0);
+  EXPECT_EQ(j["clips"][0]["rate_from_file"], false);
+  // A mesh file has no parts to list.
+  const auto bear = nlohmann::json::parse(run("info " + model("cgal/bear.off") + " --json").out);
+  EXPECT_FALSE(bear.contains("parts"));
+}
+
+TEST(Cli, AMalformedSceneIsOneErrorLine) {
+  const CliRun r = run("info " + model("assimp/bad/glTF2/RecursiveNodes/RecursiveNodes.gltf"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("RecursiveNodes.gltf"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("recursive reference"), std::string::npos) << r.err;
+}
+
 TEST(Cli, CurvatureWritesOneCsvRowPerVertex) {
   const auto csv = std::filesystem::temp_directory_path() / "glint-cli-curvature.csv";
   const CliRun r = run("curvature " + model("cgal/cow.off") + " --signed --radius 0.05 --out "

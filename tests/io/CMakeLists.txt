@@ -8,10 +8,11 @@ glint_core_tests(glint_io_tests
   test_open_model.cpp
   test_parser_findings.cpp
   test_parsers_match_openmesh.cpp
+  test_scene_import.cpp
   test_sidecar.cpp
   test_sidecar_findings.cpp
   test_sidecar_keys.cpp
   test_every_model.cpp
 )
 # OpenMesh's readers are the independent reference the parsers are compared with.
-target_link_libraries(glint_io_tests PRIVATE OpenMeshCore)
+target_link_libraries(glint_io_tests PRIVATE OpenMeshCore nlohmann_json::nlohmann_json)

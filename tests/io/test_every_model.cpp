@@ -1,6 +1,8 @@
-// Every model the setup fetches (except the bad-input ones) loads, and curvature and the probe
-// give finite values on it.
+// Every model the setup fetches (except the bad-input ones), meshes and scenes, loads, and
+// curvature and the probe give finite values on it.
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -30,6 +32,12 @@ std::vector<std::string> fetched_models() {
     if (!entry.is_regular_file()) continue;
     const std::string relative = std::filesystem::relative(entry.path(), root).string();
     if (relative.find("bad/") != std::string::npos || relative[0] == '.') continue;
+    // A scene's buffers (.bin) load with it, not on their own.
+    std::string ext = entry.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const auto& readable = mesh_file_extensions();
+    if (std::find(readable.begin(), readable.end(), ext) == readable.end()) continue;
     models.push_back(relative);
   }
   std::sort(models.begin(), models.end());

@@ -197,7 +197,7 @@ TEST(MeshIo, SavedOffReloadsIdentically) {
 TEST(MeshIo, ExtensionIsCaseInsensitive) {
   EXPECT_EQ(mesh_format_for("A.STL"), MeshFormat::Stl);
   EXPECT_EQ(mesh_format_for("b.Obj"), MeshFormat::Obj);
-  EXPECT_THROW(mesh_format_for("c.fbx"), InputError);
+  EXPECT_THROW(mesh_format_for("c.blend"), InputError);
 }
 
 }  // namespace

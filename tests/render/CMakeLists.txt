@@ -30,8 +30,11 @@ gtest_discover_tests(glint_render_tests PROPERTIES LABELS render TIMEOUT 600
                      ENVIRONMENT "${glint_render_environment}" DISCOVERY_TIMEOUT 60)
 
 add_executable(glint_render_unit_tests test_camera_navigation.cpp test_render_core.cpp
-  test_shot_scene.cpp)
-target_link_libraries(glint_render_unit_tests PRIVATE glint_render_test_support GTest::gtest_main)
+  test_shot_scene.cpp test_scene_import_vs_vtk.cpp)
+# vtkGLTFReader (VTK::IOGeometry, found at the top level): the independent reader scene
+# flattening is compared with.
+target_link_libraries(glint_render_unit_tests PRIVATE glint_render_test_support GTest::gtest_main
+                                                      VTK::IOGeometry)
 target_compile_definitions(glint_render_unit_tests PRIVATE
   GLINT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 glint_target_defaults(glint_render_unit_tests)

@@ -15,6 +15,7 @@
 
 #include "mesh_file_parse.hpp"
 #include "polygon_triangulation.hpp"
+#include "scene_import.hpp"
 
 namespace glint {
 
@@ -28,12 +29,23 @@ const char* to_string(MeshFormat format) {
       return "ply";
     case MeshFormat::Stl:
       return "stl";
+    case MeshFormat::Gltf:
+      return "gltf";
+    case MeshFormat::Glb:
+      return "glb";
+    case MeshFormat::Fbx:
+      return "fbx";
+    case MeshFormat::Collada:
+      return "collada";
+    case MeshFormat::B3d:
+      return "b3d";
   }
   return "?";
 }
 
 const std::vector<std::string>& mesh_file_extensions() {
-  static const std::vector<std::string> extensions{".obj", ".off", ".ply", ".stl"};
+  static const std::vector<std::string> extensions{".obj", ".off", ".ply", ".stl", ".gltf",
+                                                   ".glb", ".fbx", ".dae", ".b3d"};
   return extensions;
 }
 
@@ -45,8 +57,16 @@ MeshFormat mesh_format_for(const std::filesystem::path& file) {
   if (ext == ".off") return MeshFormat::Off;
   if (ext == ".ply") return MeshFormat::Ply;
   if (ext == ".stl") return MeshFormat::Stl;
+  if (ext == ".gltf") return MeshFormat::Gltf;
+  if (ext == ".glb") return MeshFormat::Glb;
+  if (ext == ".fbx") return MeshFormat::Fbx;
+  if (ext == ".dae") return MeshFormat::Collada;
+  if (ext == ".b3d") return MeshFormat::B3d;
+  std::string supported;
+  for (const std::string& e : mesh_file_extensions())
+    supported += (supported.empty() ? "" : ", ") + e;
   throw InputError(file.string(), "",
-                   "unsupported file type '" + ext + "' (supported: .obj, .off, .ply, .stl)");
+                   "unsupported file type '" + ext + "' (supported: " + supported + ")");
 }
 
 namespace {
@@ -62,23 +82,17 @@ detail::FileLayout parse_file(std::string_view bytes, MeshFormat format, const s
       return detail::parse_ply(bytes, name, soup);
     case MeshFormat::Stl:
       return detail::parse_stl(bytes, name, soup);
+    default:
+      break;
   }
   return {};
-}
-
-// Repeated corners, or an area that vanishes at double precision relative to the longest edge.
-bool is_degenerate(const Array<glm::vec3>& p, const glm::uvec3& t) {
-  if (t.x == t.y || t.y == t.z || t.z == t.x) return true;
-  const glm::dvec3 a = p[t.x], b = p[t.y], c = p[t.z];
-  const double twice_area = glm::length(glm::cross(b - a, c - a));
-  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
-  return !(twice_area > 1e-12 * longest * longest);
 }
 
 }  // namespace
 
 LoadedMesh load_mesh_from_bytes(std::string_view bytes, MeshFormat format,
                                 const std::string& name) {
+  if (detail::is_scene_format(format)) return detail::import_scene_from_bytes(bytes, format, name);
   if (bytes.empty()) throw InputError(name, "", "file is empty");
   detail::PolygonSoup soup;
   detail::FileLayout layout = parse_file(bytes, format, name, soup);
@@ -115,7 +129,7 @@ LoadedMesh load_mesh_from_bytes(std::string_view bytes, MeshFormat format,
       detail::triangulate_polygon(polygon, mesh.positions, pieces);
       if (polygon.size() > 3) ++report.polygons_triangulated;
       for (const glm::uvec3& t : pieces) {
-        if (is_degenerate(mesh.positions, t))
+        if (detail::is_degenerate(mesh.positions, t))
           ++report.degenerate_faces_removed;
         else
           mesh.triangles.push_back(t);
@@ -151,6 +165,8 @@ LoadedMesh load_mesh(const std::filesystem::path& file) {
     throw InputError(name, "",
                      "file is " + std::to_string(size) + " bytes; the limit is "
                          + std::to_string(kMaxMeshFileBytes) + " bytes");
+  if (size == 0) throw InputError(name, "", "file is empty");
+  if (detail::is_scene_format(format)) return detail::import_scene(file, format);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(name, "", std::string("cannot be opened: ") + std::strerror(errno));
   Array<char> bytes(static_cast<std::size_t>(size));

@@ -50,6 +50,7 @@ std::unique_ptr<LoadedModel> open_model(
   LoadedMesh mesh = load_mesh(model_file);
   model->path = model_file;
   model->report = std::move(mesh.report);
+  model->scene = std::move(mesh.scene);
   model->bounds = bounding_box(mesh.mesh);
   model->sha256 = sha256_of_file(model_file);
   report("Building the topology", 0.3);

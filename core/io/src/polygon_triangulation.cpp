@@ -1,5 +1,6 @@
 #include "polygon_triangulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -94,6 +95,14 @@ void triangulate_polygon(std::span<const Index> polygon, const Array<glm::vec3>&
   }
   for (std::size_t k = 1; k + 1 < ring.size(); ++k)
     triangles.emplace_back(polygon[ring[0]], polygon[ring[k]], polygon[ring[k + 1]]);
+}
+
+bool is_degenerate(const Array<glm::vec3>& p, const glm::uvec3& t) {
+  if (t.x == t.y || t.y == t.z || t.z == t.x) return true;
+  const glm::dvec3 a = p[t.x], b = p[t.y], c = p[t.z];
+  const double twice_area = glm::length(glm::cross(b - a, c - a));
+  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+  return !(twice_area > 1e-12 * longest * longest);
 }
 
 }  // namespace glint::detail

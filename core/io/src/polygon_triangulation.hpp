@@ -16,4 +16,8 @@ namespace glint::detail {
 void triangulate_polygon(std::span<const Index> polygon, const Array<glm::vec3>& positions,
                          Array<glm::uvec3>& triangles);
 
+// Repeated corners, or an area that vanishes at double precision relative to the longest edge:
+// a triangle the loaders drop (and count).
+bool is_degenerate(const Array<glm::vec3>& positions, const glm::uvec3& triangle);
+
 }  // namespace glint::detail

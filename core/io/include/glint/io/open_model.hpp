@@ -22,6 +22,7 @@ struct LoadedModel {
   std::unique_ptr<Surface> surface;
   const CurvatureField* curvature = nullptr;  // owned by the surface
   LoadReport report;                          // parser warnings, orientation, document problems
+  SceneContents scene;                        // a scene file's parts, bones and clips
   BoundingBox bounds;                         // of the vertices faces use
   std::string sha256;
   double load_ms = 0, curvature_ms = 0;

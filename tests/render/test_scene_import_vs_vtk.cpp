@@ -1,0 +1,147 @@
+// Flattening a glTF scene against an independent reader: VTK 9.1's vtkGLTFReader places every
+// primitive of every node in the world itself. A multi-node engine model (115 placed meshes,
+// nested transforms) must give the same world positions and the same triangles, within
+// 1e-5 × the bounding-box diagonal, as Glint's assimp path.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <vtkCellArray.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkGLTFReader.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include "glint/io/mesh_io.hpp"
+#include "glint/mesh/bounds.hpp"
+
+#include "models.hpp"
+
+namespace glint {
+namespace {
+
+// Positions snapped to a grid of the tolerance: equal keys, or keys one cell apart, are the same
+// point. A key is compared with its 27 neighbours.
+using Cell = std::array<long long, 3>;
+Cell cell_of(const glm::dvec3& p, double tolerance) {
+  return {std::llround(p.x / tolerance), std::llround(p.y / tolerance),
+          std::llround(p.z / tolerance)};
+}
+
+struct PointGrid {
+  double tolerance;
+  std::map<Cell, std::vector<glm::dvec3>> cells;
+  void add(const glm::dvec3& p) { cells[cell_of(p, tolerance)].push_back(p); }
+  bool has_near(const glm::dvec3& p) const {
+    const Cell c = cell_of(p, tolerance);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == cells.end()) continue;
+          for (const glm::dvec3& q : it->second)
+            if (glm::distance(p, q) <= tolerance) return true;
+        }
+    return false;
+  }
+};
+
+struct VtkScene {
+  std::vector<glm::dvec3> points;
+  std::vector<std::array<glm::dvec3, 3>> triangles;
+};
+
+VtkScene read_with_vtk(const std::filesystem::path& file) {
+  vtkNew<vtkGLTFReader> reader;
+  reader->SetFileName(file.string().c_str());
+  reader->Update();
+  VtkScene out;
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(reader->GetOutput()->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem()) {
+    auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+    if (!poly) continue;
+    for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
+      double p[3];
+      poly->GetPoint(i, p);
+      out.points.emplace_back(p[0], p[1], p[2]);
+    }
+    vtkCellArray* polys = poly->GetPolys();
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
+      if (n != 3) continue;
+      std::array<glm::dvec3, 3> t;
+      for (int c = 0; c < 3; ++c) {
+        double p[3];
+        poly->GetPoint(ids[c], p);
+        t[std::size_t(c)] = glm::dvec3(p[0], p[1], p[2]);
+      }
+      out.triangles.push_back(t);
+    }
+  }
+  return out;
+}
+
+// A triangle as its three corners' cells, in sorted order: the same triangle whatever the
+// corner order.
+std::array<Cell, 3> triangle_key(std::array<glm::dvec3, 3> t, double tolerance) {
+  std::array<Cell, 3> k{cell_of(t[0], tolerance), cell_of(t[1], tolerance),
+                        cell_of(t[2], tolerance)};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+TEST(SceneImportAgainstVtk, AMultiNodeGltfFlattensToTheSameWorldGeometry) {
+  const std::filesystem::path file =
+      test::model_path("assimp/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb");
+  const LoadedMesh ours = load_mesh(file);
+  const VtkScene theirs = read_with_vtk(file);
+  ASSERT_GT(theirs.points.size(), 1000u);
+  ASSERT_GT(ours.scene.parts.size(), 100u);
+
+  const double tolerance = 1e-5 * bounding_box(ours.mesh).diagonal();
+  PointGrid their_points{tolerance, {}};
+  for (const glm::dvec3& p : theirs.points)
+    their_points.add(p);
+  PointGrid our_points{tolerance, {}};
+  for (const glm::vec3& p : ours.mesh.positions)
+    our_points.add(glm::dvec3(p));
+  std::size_t ours_missing = 0, theirs_missing = 0;
+  for (const glm::vec3& p : ours.mesh.positions)
+    ours_missing += !their_points.has_near(glm::dvec3(p));
+  for (const glm::dvec3& p : theirs.points)
+    theirs_missing += !our_points.has_near(p);
+  EXPECT_EQ(ours_missing, 0u) << "of " << ours.mesh.vertex_count() << " positions";
+  EXPECT_EQ(theirs_missing, 0u) << "of " << theirs.points.size() << " positions";
+
+  // Every triangle VTK reads is ours or one we dropped as degenerate. Keys are compared with
+  // the cell size of the tolerance: corners within it of a cell boundary could round apart, so
+  // a handful of misses would point at rounding, many at a wrong placement.
+  EXPECT_EQ(theirs.triangles.size(), ours.mesh.face_count() + ours.report.degenerate_faces_removed);
+  std::map<std::array<Cell, 3>, int> our_triangles;
+  for (const glm::uvec3& t : ours.mesh.triangles)
+    ++our_triangles[triangle_key(
+        {glm::dvec3(ours.mesh.positions[t.x]), glm::dvec3(ours.mesh.positions[t.y]),
+         glm::dvec3(ours.mesh.positions[t.z])},
+        tolerance)];
+  std::size_t matched = 0;
+  for (const auto& t : theirs.triangles) {
+    const auto it = our_triangles.find(triangle_key(t, tolerance));
+    if (it != our_triangles.end() && it->second > 0) {
+      --it->second;
+      ++matched;
+    }
+  }
+  EXPECT_GE(double(matched), 0.999 * double(ours.mesh.face_count()));
+}
+
+}  // namespace
+}  // namespace glint
