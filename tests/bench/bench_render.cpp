@@ -34,12 +34,14 @@ namespace {
 
 constexpr int kWidth = 1280, kHeight = 720;
 
+// 0: the demo bear; 1: a smooth 1.3M-triangle mesh; 2: a raw scan of 1.2M triangles.
 const TriangleMesh& mesh_for(std::int64_t which) {
+  if (which == 2) return million_triangle_raw_scan();
   return which == 0 ? real_model("cgal/bear.off") : million_triangle_mesh();
 }
 
 const Surface& surface_for(std::int64_t which) {
-  static Surface* surfaces[2] = {nullptr, nullptr};
+  static Surface* surfaces[3] = {nullptr, nullptr, nullptr};
   if (!surfaces[which]) {
     surfaces[which] = new Surface(mesh_for(which));
     surfaces[which]->curvature({});
@@ -151,11 +153,11 @@ void BM_SilhouetteVtk(benchmark::State& state) {
 }
 
 BENCHMARK(BM_FrameGlint)
-    ->ArgsProduct({{0, 1}, {0, 1, 2, 3}})
+    ->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3}})
     ->ArgNames({"mesh", "config"})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
-BENCHMARK(BM_FrameVtkPhong)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_FrameVtkPhong)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_SilhouetteGlint)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SilhouetteVtk)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
