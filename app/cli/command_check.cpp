@@ -91,8 +91,9 @@ void check_sidecar(const std::filesystem::path& file, Json& entry) {
     if (!document.model_sha256.empty() && document.model_sha256 != sha256_of_file(model))
       entry["warnings"].push_back(
           "/model/sha256: saved for a different version of the model; regions may not match");
-    for (const DocumentWarning& w : check_document_fits_model(document, surface.mesh().face_count(),
-                                                              surface.topology().component_count))
+    for (const DocumentWarning& w :
+         check_document_fits_model(document, surface.mesh().face_count(),
+                                   surface.topology().component_count, loaded.scene))
       entry["warnings"].push_back(w.pointer + ": " + w.reason);
   } catch (const InputError& e) {
     entry["errors"].push_back("/model/file: " + message(e));

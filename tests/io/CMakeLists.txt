@@ -7,6 +7,7 @@ glint_core_tests(glint_io_tests
   test_mesh_io.cpp
   test_open_model.cpp
   test_parser_findings.cpp
+  test_part_regions.cpp
   test_parsers_match_openmesh.cpp
   test_scene_import.cpp
   test_sidecar.cpp

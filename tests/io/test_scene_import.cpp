@@ -18,6 +18,7 @@
 #include "glint/mesh/mesh_topology.hpp"
 #include "glint/mesh/orientation.hpp"
 
+#include "gltf_writer.hpp"
 #include "models.hpp"
 
 namespace glint {
@@ -45,63 +46,15 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-std::string base64(const std::string& bytes) {
-  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    std::uint32_t n = std::uint32_t(std::uint8_t(bytes[i])) << 16;
-    if (i + 1 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
-    if (i + 2 < bytes.size()) n |= std::uint8_t(bytes[i + 2]);
-    out += digits[(n >> 18) & 63];
-    out += digits[(n >> 12) & 63];
-    out += i + 1 < bytes.size() ? digits[(n >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? digits[n & 63] : '=';
-  }
-  return out;
-}
-
-template <typename T>
-void append(std::string& bytes, const T& value) {
-  bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
-}
-
 // A regular tetrahedron with outward (counter-clockwise) faces, its four faces split between two
-// primitives with two materials, as exporters split an object by material. `nodes` are the JSON
-// nodes of the scene (each may place mesh 0); the scene's roots are `roots`.
-std::string tetrahedron_gltf(const nlohmann::json& nodes, const nlohmann::json& roots) {
-  const float p[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
-  const std::uint16_t faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
-  std::string buffer;
-  for (const auto& v : p)
-    for (float c : v)
-      append(buffer, c);
-  for (const auto& f : faces)
-    for (std::uint16_t i : f)
-      append(buffer, i);
-  nlohmann::json j;
-  j["asset"] = {{"version", "2.0"}};
-  j["buffers"] = {{{"byteLength", buffer.size()},
-                   {"uri", "data:application/octet-stream;base64," + base64(buffer)}}};
-  j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
-                      {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 12}},
-                      {{"buffer", 0}, {"byteOffset", 60}, {"byteLength", 12}}};
-  j["accessors"] = {{{"bufferView", 0},
-                     {"componentType", 5126},
-                     {"count", 4},
-                     {"type", "VEC3"},
-                     {"min", {-1, -1, -1}},
-                     {"max", {1, 1, 1}}},
-                    {{"bufferView", 1}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}},
-                    {{"bufferView", 2}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}};
-  j["materials"] = {{{"name", "Skin"}}, {{"name", "Cloth"}}};
-  j["meshes"] = {{{"name", "Tetra"},
-                  {"primitives",
-                   {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}, {"material", 0}},
-                    {{"attributes", {{"POSITION", 0}}}, {"indices", 2}, {"material", 1}}}}}};
-  j["nodes"] = nodes;
-  j["scenes"] = {{{"nodes", roots}}};
-  j["scene"] = 0;
-  return j.dump();
+// primitives with two materials, as exporters split an object by material.
+std::vector<test::GltfMesh> tetrahedron() {
+  TriangleMesh t;
+  t.positions = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  TriangleMesh skin = t, cloth = t;
+  skin.triangles = {{0, 1, 2}, {0, 3, 1}};
+  cloth.triangles = {{0, 2, 3}, {1, 3, 2}};
+  return {{"Tetra", {{skin, "Skin"}, {cloth, "Cloth"}}}};
 }
 
 double signed_volume(const TriangleMesh& m) {
@@ -117,8 +70,10 @@ constexpr double kTetraVolume = 8.0 / 3.0;
 
 TEST(SceneImport, ANodesMeshesShareWeldedVerticesAndKeepTheirParts) {
   const fs::path dir = scratch("weld");
-  write_bytes(dir / "tetra.gltf",
-              tetrahedron_gltf({{{"name", "Body"}, {"mesh", 0}}}, nlohmann::json::array({0})));
+  test::GltfNode body;
+  body.name = "Body";
+  body.mesh = 0;
+  write_bytes(dir / "tetra.gltf", test::gltf_scene(tetrahedron(), {body}, {0}));
   const LoadedMesh loaded = load_mesh(dir / "tetra.gltf");
   EXPECT_EQ(loaded.report.format, MeshFormat::Gltf);
   // Two primitives, one object: four vertices, no border between the materials.
@@ -144,18 +99,12 @@ TEST(SceneImport, NodeTransformsPlaceEveryInstanceInTheWorld) {
   // instancing the same mesh mirrored in x. World positions must be parent · child · p.
   const glm::dmat4 parent =
       glm::scale(glm::translate(glm::dmat4(1), {100, -20, 5}), glm::dvec3(10));
-  const nlohmann::json nodes = {
-      {{"name", "Rig"},
-       {"translation", {100, -20, 5}},
-       {"scale", {10, 10, 10}},
-       {"children", {1, 2}}},
-      {{"name", "Left"},
-       {"mesh", 0},
-       {"translation", {3, 0, 0}},
-       {"rotation", {0, 0, std::sin(M_PI / 4), std::cos(M_PI / 4)}}},
-      {{"name", "Right"}, {"mesh", 0}, {"translation", {-3, 0, 0}}, {"scale", {-1, 1, 1}}}};
+  std::vector<test::GltfNode> nodes(3);
+  nodes[0] = {"Rig", -1, {100, -20, 5}, {0, 0, 0, 1}, {10, 10, 10}, {1, 2}};
+  nodes[1] = {"Left", 0, {3, 0, 0}, {0, 0, std::sin(M_PI / 4), std::cos(M_PI / 4)}, {1, 1, 1}, {}};
+  nodes[2] = {"Right", 0, {-3, 0, 0}, {0, 0, 0, 1}, {-1, 1, 1}, {}};
   const fs::path dir = scratch("nodes");
-  write_bytes(dir / "pair.gltf", tetrahedron_gltf(nodes, nlohmann::json::array({0})));
+  write_bytes(dir / "pair.gltf", test::gltf_scene(tetrahedron(), nodes, {0}));
   const LoadedMesh loaded = load_mesh(dir / "pair.gltf");
   ASSERT_EQ(loaded.mesh.vertex_count(), 8u);  // two instances are two objects
   ASSERT_EQ(loaded.mesh.face_count(), 8u);

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "glint/io/sha256.hpp"
 #include "glint/io/sidecar.hpp"
@@ -50,7 +51,12 @@ HighlightDocument sample() {
   b.anjyo.square_n = 3;
   b.anjyo.rotation = 0.25f;
   b.softness = 0.01f;
-  d.layers = {a, b};
+  HighlightLayer c;
+  c.id = 3;
+  c.name = "Sword glint";
+  c.region.kind = LayerRegion::Kind::Part;
+  c.region.part = "Steel \"blade\" ✦";  // any name a DCC tool allows
+  d.layers = {a, b, c};
   return d;
 }
 
@@ -75,6 +81,34 @@ TEST(Sidecar, RoundTripKeepsEveryField) {
   save_sidecar(d, file);
   expect_near_documents(load_sidecar(file), d);
   std::filesystem::remove(file);
+}
+
+TEST(Sidecar, APartIsSavedByNameNotByItsFaces) {
+  HighlightDocument d = sample();
+  d.layers[2].region.faces = {4, 5, 9};  // resolved against a model: not the file's business
+  const auto j = nlohmann::json::parse(sidecar_to_json(d));
+  const auto& region = j["layers"][2]["region"];
+  EXPECT_EQ(region["kind"], "part");
+  EXPECT_EQ(region["name"], d.layers[2].region.part);
+  EXPECT_FALSE(region.contains("faces"));
+  const HighlightDocument back = sidecar_from_json(j.dump(), "memory");
+  EXPECT_EQ(back.layers[2].region.part, d.layers[2].region.part);
+  EXPECT_TRUE(back.layers[2].region.faces.empty());
+
+  for (const auto& [name, says] :
+       {std::pair<nlohmann::json, std::string>{"", "a part's name must not be empty"},
+        {std::string(300, 'x'), "string of 300 bytes; the limit is 256"},
+        {7, "expected a string"}}) {
+    auto bad = j;
+    bad["layers"][2]["region"]["name"] = name;
+    try {
+      sidecar_from_json(bad.dump(), "memory");
+      FAIL() << "accepted " << name;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.place(), "/layers/2/region/name");
+      EXPECT_EQ(e.reason(), says);
+    }
+  }
 }
 
 TEST(Sidecar, WritingIsStableForDiffs) {

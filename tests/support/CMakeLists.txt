@@ -1,8 +1,10 @@
-# What every test of the core shares: closed-form shapes, the paths of the third-party models and
-# of the project's test data, and one way to build a room's test executable.
-add_library(glint_test_support STATIC shapes.cpp models.cpp command_run.cpp)
+# What every test of the core shares: closed-form shapes, glTF scenes written by hand, the paths
+# of the third-party models and of the project's test data, and one way to build a room's test
+# executable.
+add_library(glint_test_support STATIC shapes.cpp models.cpp command_run.cpp gltf_writer.cpp)
 target_include_directories(glint_test_support PUBLIC .)
-target_link_libraries(glint_test_support PUBLIC glint::core GTest::gtest)
+target_link_libraries(glint_test_support PUBLIC glint::core GTest::gtest
+                                         PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(glint_test_support PUBLIC
   GLINT_MODELS_DIR="${GLINT_MODELS_DIR}"
   GLINT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

@@ -1,5 +1,7 @@
 #include "studio_fixture.hpp"
 
+#include <fstream>
+
 #include <QApplication>
 #include <QMouseEvent>
 #include <QTest>
@@ -7,6 +9,7 @@
 
 #include "glint/io/mesh_io.hpp"
 
+#include "gltf_writer.hpp"
 #include "shapes.hpp"
 
 namespace glint::test {
@@ -135,6 +138,12 @@ std::filesystem::path write_two_spheres(const std::filesystem::path& dir) {
   }
   const std::filesystem::path file = dir / "two_spheres.off";
   save_mesh_off(both, file);
+  return file;
+}
+
+std::filesystem::path write_two_sphere_character(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "knight.gltf";
+  std::ofstream(file) << two_sphere_character(1.5, 4);
   return file;
 }
 

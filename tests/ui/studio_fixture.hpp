@@ -55,5 +55,8 @@ QPointF qt(const glm::vec2& p);
 
 // Two unit spheres two apart along x: two connected components (0 at x < 0, 1 at x > 0).
 std::filesystem::path write_two_spheres(const std::filesystem::path& dir);
+// The same as a glTF character: node "Head" (mesh "HeadMesh", material "Skin") at x < 0 and
+// node "Sword" (mesh "SwordMesh", material "Steel") at x > 0.
+std::filesystem::path write_two_sphere_character(const std::filesystem::path& dir);
 
 }  // namespace glint::test

@@ -414,6 +414,60 @@ class StudioTest : public QObject {
     QCOMPARE(green_blob(f.grab()).pixels, std::size_t(0));
   }
 
+  void aCharactersPartsAreRegionsByName() {
+    StudioFixture f;
+    QVERIFY(f.open(write_two_sphere_character(dir()), dir() / "knight.glint.json"));
+    f.viewport().frame_all();
+    f.grab();
+    const std::size_t half = f.document().surface().mesh().face_count() / 2;
+    // Pick Part on the right sphere: its material becomes the region, by name.
+    f.window().set_tool(ui::Tool::PickRegion);
+    const QPointF right = qt(f.viewport().to_screen({1.5f, 0.f, 0.6f}));
+    drag(&f.viewport(), right, right, Qt::LeftButton, Qt::NoModifier, 1);
+    const LayerRegion& picked = f.document().highlights().layers[0].region;
+    QCOMPARE(picked.kind, LayerRegion::Kind::Part);
+    QCOMPARE(picked.part, std::string("Steel"));
+    QCOMPARE(picked.faces.size(), half);
+    QCOMPARE(f.viewport().region_faces_shown(), half);
+    f.grab();
+    const SolvedLayer* on_sword = f.viewport().scene().solved_layer(0);
+    QVERIFY(on_sword && on_sword->found && on_sword->maximum.position.x > 0.f);
+
+    // The Region box lists the parts by name; choosing one is an undoable edit.
+    auto* parts = f.window().properties_panel()->findChild<QComboBox*>("region_part");
+    QVERIFY(parts && parts->isVisibleTo(f.window().properties_panel()));
+    QStringList names;
+    for (int i = 1; i < parts->count(); ++i)
+      names << parts->itemData(i).toString();
+    QCOMPARE(names, QStringList({"Skin", "Steel", "HeadMesh", "SwordMesh", "Head", "Sword"}));
+    QCOMPARE(parts->currentData().toString(), QString("Steel"));
+    const int skin = parts->findData(QString("Skin"));
+    parts->setCurrentIndex(skin);
+    Q_EMIT parts->activated(skin);
+    QCOMPARE(f.document().highlights().layers[0].region.part, std::string("Skin"));
+    f.grab();
+    const SolvedLayer* on_head = f.viewport().scene().solved_layer(0);
+    QVERIFY(on_head && on_head->found && on_head->maximum.position.x < 0.f);
+    f.document().undo_stack()->undo();
+    QCOMPARE(f.document().highlights().layers[0].region.part, std::string("Steel"));
+    f.document().undo_stack()->redo();
+
+    // Saved by name and found again on reopening, faces and all.
+    QVERIFY(f.window().save());
+    StudioFixture g;
+    QVERIFY(g.open(dir() / "knight.glint.json"));
+    const LayerRegion& reopened = g.document().highlights().layers[0].region;
+    QCOMPARE(reopened.kind, LayerRegion::Kind::Part);
+    QCOMPARE(reopened.part, std::string("Skin"));
+    QCOMPARE(reopened.faces.size(), half);
+    // A mesh file has no named parts: the list is hidden.
+    QVERIFY(g.open(write_two_spheres(dir()), dir() / "two.glint.json"));
+    QVERIFY(!g.window()
+                 .properties_panel()
+                 ->findChild<QComboBox*>("region_part")
+                 ->isVisibleTo(g.window().properties_panel()));
+  }
+
   void layersOnDifferentPartsWithRegions() {
     StudioFixture f;
     QVERIFY(f.open(write_two_spheres(dir()), dir() / "two.glint.json"));

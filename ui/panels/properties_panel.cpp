@@ -1,5 +1,6 @@
 #include "panels/properties_panel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -94,6 +95,14 @@ PropertiesPanel::PropertiesPanel(StudioDocument& document, QWidget* parent)
   region_row->addWidget(part);
   region_row->addWidget(faces);
   region_column->addLayout(region_row);
+  // A character's parts by name (materials, meshes, nodes of its file): shown only for models
+  // that have them.
+  part_ = new QComboBox(region_box);
+  part_->setObjectName("region_part");
+  part_->setToolTip(
+      tr("Search only the faces of one part of the character, chosen by its "
+         "material, mesh or node name; saved by name"));
+  region_column->addWidget(part_);
   body->addWidget(region_box);
 
   projector_ = new QGroupBox(tr("Projector"), body_);
@@ -201,6 +210,19 @@ PropertiesPanel::PropertiesPanel(StudioDocument& document, QWidget* parent)
                          [](HighlightLayer& l) { l.region = {}; });
   });
   connect(part, &QPushButton::clicked, this, [this] { Q_EMIT tool_requested(Tool::PickRegion); });
+  connect(part_, &QComboBox::activated, this, [this](int index) {
+    if (index <= 0 || !document_.has_model()) return;
+    const std::string name = part_->itemData(index).toString().toStdString();
+    const SceneContents& scene = document_.model().scene;
+    document_.edit_layer(document_.current_layer(), tr("Set Region to Part"),
+                         [&](HighlightLayer& l) {
+                           l.region = LayerRegion{};
+                           l.region.kind = LayerRegion::Kind::Part;
+                           l.region.part = name;
+                           l.region.faces = faces_named(scene, name);
+                           l.anchor.reset();  // the broadest maximum of the part
+                         });
+  });
   connect(faces, &QPushButton::clicked, this, [this] { Q_EMIT tool_requested(Tool::PaintRegion); });
   connect(paint, &QPushButton::clicked, this, &PropertiesPanel::paint_texture_requested);
   connect(reset, &QPushButton::clicked, this, [this] {
@@ -209,6 +231,10 @@ PropertiesPanel::PropertiesPanel(StudioDocument& document, QWidget* parent)
   });
   connect(&document_, &StudioDocument::changed, this, &PropertiesPanel::refresh);
   connect(&document_, &StudioDocument::current_layer_changed, this, &PropertiesPanel::refresh);
+  connect(&document_, &StudioDocument::model_replaced, this, [this] {
+    listed_scene_ = nullptr;  // another model's parts, even at the same address
+    refresh();
+  });
   refresh();
 }
 
@@ -291,8 +317,43 @@ void PropertiesPanel::refresh() {
     case LayerRegion::Kind::Faces:
       region = tr("%n painted face(s)", nullptr, int(l->region.faces.size()));
       break;
+    case LayerRegion::Kind::Part:
+      region = tr("Part '%1' (%n face(s))", nullptr, int(l->region.faces.size()))
+                   .arg(QString::fromStdString(l->region.part));
+      break;
   }
   region_->setText(region);
+  list_parts(*l);
+}
+
+void PropertiesPanel::list_parts(const HighlightLayer& layer) {
+  const SceneContents* scene = document_.has_model() ? &document_.model().scene : nullptr;
+  const QSignalBlocker block(part_);
+  if (scene != listed_scene_) {
+    listed_scene_ = scene;
+    part_->clear();
+    part_->addItem(tr("Part by name…"));
+    if (scene) {
+      std::vector<std::string> seen;
+      const auto add = [&](const std::string& name, const QString& what) {
+        if (std::find(seen.begin(), seen.end(), name) != seen.end()) return;
+        seen.push_back(name);
+        part_->addItem(tr("%1 (%2)").arg(QString::fromStdString(name), what),
+                       QString::fromStdString(name));
+      };
+      for (const ScenePart& p : scene->parts)
+        add(p.material, tr("material"));
+      for (const ScenePart& p : scene->parts)
+        add(p.mesh, tr("mesh"));
+      for (const ScenePart& p : scene->parts)
+        add(p.node, tr("node"));
+    }
+  }
+  part_->setVisible(scene && !scene->empty());
+  const int index = layer.region.kind == LayerRegion::Kind::Part
+                        ? part_->findData(QString::fromStdString(layer.region.part))
+                        : 0;
+  part_->setCurrentIndex(std::max(index, 0));
 }
 
 }  // namespace glint::ui

@@ -49,6 +49,7 @@ class PropertiesPanel : public QWidget {
                          std::function<void(HighlightLayer&, double)> set);
   void refresh();
   void set_texture(const std::string& id);
+  void list_parts(const HighlightLayer& layer);
 
   StudioDocument& document_;
   std::vector<Binding> bindings_;
@@ -57,6 +58,8 @@ class PropertiesPanel : public QWidget {
   QComboBox *method_, *texture_, *blend_, *anchor_mode_;
   ColorButton* color_;
   QLabel* region_;
+  QComboBox* part_;
+  const SceneContents* listed_scene_ = nullptr;  // whose parts part_ lists
   QGroupBox *projector_, *halfway_;
 };
 

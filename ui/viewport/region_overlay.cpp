@@ -66,7 +66,7 @@ void RegionOverlay::show(const Surface* surface, const LayerRegion* region) {
   shown_ = *region;
   const auto& triangles = surface->mesh().triangles;
   std::vector<Index> faces;
-  if (region->kind == LayerRegion::Kind::Faces) {
+  if (region->kind == LayerRegion::Kind::Faces || region->kind == LayerRegion::Kind::Part) {
     for (std::uint32_t f : region->faces)
       if (f < triangles.size()) faces.push_back(f);
   } else {

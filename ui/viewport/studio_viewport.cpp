@@ -293,6 +293,22 @@ void StudioViewport::pick_region_at(const QPointF& p) {
     Q_EMIT status_message(hit ? tr("Add a layer first") : tr("Nothing under the cursor"));
     return;
   }
+  const SceneContents& scene = document_.model().scene;
+  if (hit->face < scene.face_part.size() && scene.face_part[hit->face] < scene.parts.size()) {
+    // A character's part by its material: "the sword's material", as artists name it.
+    const std::string& name = scene.parts[scene.face_part[hit->face]].material;
+    document_.edit_layer(layer, tr("Set Region to Part"), [&](HighlightLayer& l) {
+      l.region = LayerRegion{};
+      l.region.kind = LayerRegion::Kind::Part;
+      l.region.part = name;
+      l.region.faces = faces_named(scene, name);
+      l.anchor = SurfacePoint{hit->face, hit->alpha, hit->beta};
+    });
+    Q_EMIT status_message(tr("Region: part '%1' (%n face(s))", nullptr,
+                             int(document_.layer(layer)->region.faces.size()))
+                              .arg(QString::fromStdString(name)));
+    return;
+  }
   const Index component = document_.surface().topology().face_component[hit->face];
   document_.edit_layer(layer, tr("Set Region to Part"), [&](HighlightLayer& l) {
     l.region = LayerRegion{};

@@ -6,7 +6,8 @@ namespace glint {
 
 std::vector<DocumentWarning> check_document_fits_model(const HighlightDocument& document,
                                                        std::size_t face_count,
-                                                       std::size_t component_count) {
+                                                       std::size_t component_count,
+                                                       const SceneContents& scene) {
   std::vector<DocumentWarning> warnings;
   for (std::size_t i = 0; i < document.layers.size(); ++i) {
     const HighlightLayer& l = document.layers[i];
@@ -25,6 +26,23 @@ std::vector<DocumentWarning> check_document_fits_model(const HighlightDocument& 
                           "part " + std::to_string(l.region.component + 1)
                               + " does not exist, the model has " + std::to_string(component_count)
                               + "; the layer has no lit point until another region is chosen"});
+    } else if (l.region.kind == LayerRegion::Kind::Part
+               && faces_named(scene, l.region.part).empty()) {
+      std::string reason = "no part of the model is named '" + l.region.part + "'";
+      if (scene.empty()) {
+        reason += " (the model has no named parts: a mesh file)";
+      } else {
+        reason += " (materials:";
+        std::vector<std::string> listed;
+        for (const ScenePart& p : scene.parts)
+          if (std::find(listed.begin(), listed.end(), p.material) == listed.end()) {
+            listed.push_back(p.material);
+            reason += (listed.size() > 1 ? ", '" : " '") + p.material + "'";
+          }
+        reason += ")";
+      }
+      warnings.push_back({layer + "/region/name",
+                          reason + "; the layer has no lit point until another region is chosen"});
     }
     if (l.anchor && l.anchor->face >= face_count)
       warnings.push_back({layer + "/anchor/face",
@@ -40,6 +58,12 @@ std::vector<DocumentWarning> check_document_fits_model(const HighlightDocument& 
       }
   }
   return warnings;
+}
+
+void resolve_part_regions(HighlightDocument& document, const SceneContents& scene) {
+  for (HighlightLayer& l : document.layers)
+    if (l.region.kind == LayerRegion::Kind::Part)
+      l.region.faces = faces_named(scene, l.region.part);
 }
 
 }  // namespace glint

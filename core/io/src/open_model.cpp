@@ -88,10 +88,11 @@ std::unique_ptr<LoadedModel> open_model(
     model->report.warnings.push_back(
         sidecar.filename().string()
         + ": saved for a different version of this model; regions may not match");
+  if (highlights) resolve_part_regions(*highlights, model->scene);
   if (highlights)
     for (const DocumentWarning& w :
          check_document_fits_model(*highlights, model->surface->mesh().face_count(),
-                                   model->surface->topology().component_count))
+                                   model->surface->topology().component_count, model->scene))
       model->report.warnings.push_back(sidecar.filename().string() + ": " + w.pointer + ": "
                                        + w.reason);
   model->highlights = std::move(highlights);

@@ -112,6 +112,10 @@ Json layer_json(const HighlightLayer& l) {
       region["kind"] = "faces";
       region["faces"] = l.region.faces;
       break;
+    case LayerRegion::Kind::Part:
+      region["kind"] = "part";
+      region["name"] = l.region.part;  // its faces are the model's business, not the file's
+      break;
   }
   j["region"] = region;
   if (l.anchor)
@@ -385,8 +389,12 @@ HighlightLayer read_layer(const Field& f, int version, KeyContext& context) {
   l.blend =
       blend == "add" ? BlendMode::Add : (blend == "screen" ? BlendMode::Screen : BlendMode::Normal);
   const Field region = f["region"];
-  const std::string kind = region["kind"].choice({"whole", "component", "faces"});
-  if (kind == "component") {
+  const std::string kind = region["kind"].choice({"whole", "component", "faces", "part"});
+  if (kind == "part") {
+    l.region.kind = LayerRegion::Kind::Part;
+    l.region.part = region["name"].string(kSidecarMaxString);
+    if (l.region.part.empty()) region["name"].fail("a part's name must not be empty");
+  } else if (kind == "component") {
     l.region.kind = LayerRegion::Kind::Component;
     l.region.component = region["component"].index();
   } else if (kind == "faces") {

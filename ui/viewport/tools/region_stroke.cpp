@@ -28,9 +28,12 @@ void RegionStroke::move(const QPointF& p, Qt::KeyboardModifiers modifiers) {
       faces_under_brush(doc.surface(), hit->face, hit->position, radius);
   doc.edit_layer(layer_, erase ? QObject::tr("Erase Region") : QObject::tr("Paint Region"),
                  [&](HighlightLayer& l) {
-                   std::vector<std::uint32_t> current = l.region.kind == LayerRegion::Kind::Faces
-                                                            ? l.region.faces
-                                                            : std::vector<std::uint32_t>{};
+                   // A named part's faces are where painting on it starts from.
+                   std::vector<std::uint32_t> current =
+                       l.region.kind == LayerRegion::Kind::Faces
+                               || l.region.kind == LayerRegion::Kind::Part
+                           ? l.region.faces
+                           : std::vector<std::uint32_t>{};
                    std::vector<std::uint32_t> out;
                    if (erase)
                      std::set_difference(current.begin(), current.end(), faces.begin(), faces.end(),

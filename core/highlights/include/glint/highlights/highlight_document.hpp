@@ -34,12 +34,16 @@ const char* to_string(HighlightMethod method);
 const char* to_string(BlendMode blend);
 const char* to_string(AnchorMode mode);
 
-// Where a layer looks for its maximum: the whole model, one connected component, or painted faces.
+// Where a layer looks for its maximum: the whole model, one connected component, painted faces,
+// or a named part of a character (a mesh, material or node name of its file: "Sword", "Hair").
+// A part is saved by name, so it survives a re-export that renumbers the faces; its faces are
+// found when the document meets its model (resolve_part_regions in core/io) and never saved.
 struct LayerRegion {
-  enum class Kind { Whole, Component, Faces };
+  enum class Kind { Whole, Component, Faces, Part };
   Kind kind = Kind::Whole;
   std::uint32_t component = 0;       // Kind::Component
-  std::vector<std::uint32_t> faces;  // Kind::Faces, sorted, unique
+  std::vector<std::uint32_t> faces;  // Kind::Faces, and Kind::Part once resolved: sorted, unique
+  std::string part;                  // Kind::Part
 
   bool operator==(const LayerRegion&) const = default;
 };

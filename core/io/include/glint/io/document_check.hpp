@@ -3,11 +3,13 @@
 // part beyond the model's, an anchor on a face it does not have. The sidecar reader cannot see
 // these (it reads the document alone); Studio and `glint check` report them once the model is
 // loaded, with the fallback each gets (faces beyond the model are ignored, so is an anchor; a
-// missing part leaves the layer without a lit point).
+// missing part leaves the layer without a lit point). And where a region names a part of a
+// character, which faces it holds.
 
 #include <string>
 #include <vector>
 
+#include "glint/character/scene_contents.hpp"
 #include "glint/highlights/highlight_document.hpp"
 
 namespace glint {
@@ -17,8 +19,14 @@ struct DocumentWarning {
   std::string reason;   // what is wrong and what Glint does instead
 };
 
+// `scene`: the model's parts (empty for a mesh file), for regions that name one.
 std::vector<DocumentWarning> check_document_fits_model(const HighlightDocument& document,
                                                        std::size_t face_count,
-                                                       std::size_t component_count);
+                                                       std::size_t component_count,
+                                                       const SceneContents& scene);
+
+// Gives every region that names a part the faces of that part (faces_named); a name no part has
+// gets none (check_document_fits_model says so). Other regions are left alone.
+void resolve_part_regions(HighlightDocument& document, const SceneContents& scene);
 
 }  // namespace glint

@@ -1,0 +1,42 @@
+#pragma once
+// glTF 2.0 scenes written by the tests: meshes (each a list of primitives with a material),
+// nodes with translation, rotation and scale, buffers embedded as base64 data URIs, so that one
+// JSON text is the whole file. The tests know every position and face they wrote.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "glint/mesh/triangle_mesh.hpp"
+
+namespace glint::test {
+
+struct GltfPrimitive {
+  TriangleMesh mesh;
+  std::string material;  // a material of this name is made for it
+};
+
+struct GltfMesh {
+  std::string name;
+  std::vector<GltfPrimitive> primitives;
+};
+
+struct GltfNode {
+  std::string name;
+  int mesh = -1;  // none
+  std::array<double, 3> translation{0, 0, 0};
+  std::array<double, 4> rotation{0, 0, 0, 1};  // quaternion x, y, z, w
+  std::array<double, 3> scale{1, 1, 1};
+  std::vector<int> children;
+};
+
+// The file's text; `roots` are the scene's top nodes.
+std::string gltf_scene(const std::vector<GltfMesh>& meshes, const std::vector<GltfNode>& nodes,
+                       const std::vector<int>& roots);
+
+// A character of two unit icospheres (subdivision `level`) at x = ∓offset: node "Head" (mesh
+// "HeadMesh", material "Skin") at x < 0 and node "Sword" (mesh "SwordMesh", material "Steel")
+// at x > 0.
+std::string two_sphere_character(double offset, int level);
+
+}  // namespace glint::test
