@@ -5,6 +5,7 @@ add_executable(glint
   command_check.cpp
   command_curvature.cpp
   command_info.cpp
+  command_pose.cpp
   command_probe.cpp
   json_output.cpp
   main.cpp

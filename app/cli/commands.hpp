@@ -14,6 +14,7 @@ int run_check(const Tokens& tokens, std::ostream& out);
 int run_info(const Tokens& tokens, std::ostream& out);
 int run_curvature(const Tokens& tokens, std::ostream& out);
 int run_probe(const Tokens& tokens, std::ostream& out);
+int run_pose(const Tokens& tokens, std::ostream& out);
 #ifdef GLINT_WITH_RENDER
 int run_render(const Tokens& tokens, std::ostream& out);
 int run_render_shot(const Tokens& tokens, std::ostream& out);  // render --sidecar

@@ -30,6 +30,7 @@ int dispatch(const std::string& command, const glint::cli::Tokens& rest) {
   if (command == "info") return run_info(rest, std::cout);
   if (command == "curvature") return run_curvature(rest, std::cout);
   if (command == "probe") return run_probe(rest, std::cout);
+  if (command == "pose") return run_pose(rest, std::cout);
 #ifdef GLINT_WITH_RENDER
   if (command == "render") return run_render(rest, std::cout);
   if (command == "keys") return run_keys(rest, std::cout);

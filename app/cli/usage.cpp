@@ -5,7 +5,8 @@ namespace glint::cli {
 std::string usage(const std::string& command) {
   if (command == "info")
     return "usage: glint info MESH [--json]\n"
-           "  Loads MESH (.obj .off .ply .stl) and reports counts, defects and size.\n";
+           "  Loads MESH (.obj .off .ply .stl, or a character: .gltf .glb .fbx .dae .b3d) and\n"
+           "  reports counts, defects and size; for a character its parts, bones and clips.\n";
   if (command == "check")
     return "usage: glint check FILE... [--json]\n"
            "  Validates meshes and sidecars (with the model and textures a sidecar names)\n"
@@ -24,6 +25,14 @@ std::string usage(const std::string& command) {
            "  Maximal-intensity points and their highlight projectors. --light is the direction\n"
            "  towards the light (its position with --point-light); --view the direction towards\n"
            "  an orthographic viewer; --eye a perspective camera position.\n";
+  if (command == "pose")
+    return "usage: glint pose CHARACTER [--clip NAME|INDEX] (--frame N [--fps F] | --time "
+           "SECONDS)\n"
+           "                  --out POSED.ply|obj|off [--json]\n"
+           "  Writes the character's flattened mesh posed at one time of a clip (world space):\n"
+           "  node keys evaluated, vertices skinned. Frame 1 is the clip's start; --fps defaults\n"
+           "  to 24. --clip defaults to the first clip; a file without clips gives its rest "
+           "pose.\n";
   if (command == "render")
     return "usage: glint render MESH --light X,Y,Z [--point-light] (--view X,Y,Z | --eye X,Y,Z "
            "[--target X,Y,Z])\n"
@@ -61,6 +70,7 @@ std::string usage(const std::string& command) {
          "  check       validate meshes and sidecars without rendering\n"
          "  curvature   principal curvatures per vertex\n"
          "  probe       maximal-intensity points and highlight projectors\n"
+         "  pose        a character's mesh posed at one time of a clip\n"
          "  render      toon rendering with stylised highlights, to PNG\n"
          "  keys        bake a highlight document's keys into a per-frame track; stability\n"
          "'glint COMMAND --help' describes one command; docs/cli.md has the details.\n";

@@ -1,7 +1,9 @@
 # glint_character: what a character file holds beyond its triangles — the parts its faces come
-# from (mesh, material, node), its skeleton and morph targets, its animation clips. Needs
+# from (mesh, material, node), its skeleton and morph targets, its animation clips — and posing
+# it at a time of a clip (node transforms, linear blend skinning). Needs
 # glint_mesh and glint_animation. No Qt, no VTK, no file formats (the importers are in core/io).
 glint_core_room(character
   SOURCES
+    src/rig.cpp
     src/scene_contents.cpp
   LINKS PUBLIC glint::mesh glint::animation)

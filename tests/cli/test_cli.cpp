@@ -5,9 +5,11 @@
 #include <fstream>
 #include <unistd.h>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "glint/character/rig.hpp"
 #include "glint/io/mesh_io.hpp"
 #include "glint/io/mesh_report.hpp"
 #include "glint/io/sidecar.hpp"
@@ -68,6 +70,36 @@ TEST(Cli, InfoListsACharactersPartsBonesAndClips) {
   // A mesh file has no parts to list.
   const auto bear = nlohmann::json::parse(run("info " + model("cgal/bear.off") + " --json").out);
   EXPECT_FALSE(bear.contains("parts"));
+}
+
+TEST(Cli, PoseWritesTheSkinnedMeshOfAFrame) {
+  const std::string ninja = model("irrlicht/ninja.b3d");
+  const auto out = std::filesystem::temp_directory_path() / "glint-cli-ninja-100.ply";
+  const CliRun r = run("pose " + ninja + " --frame 100 --out " + out.string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  // Frame 100 at 24 frames per second is 99/24 s; the ninja's clip runs at 25 ticks a second.
+  EXPECT_DOUBLE_EQ(j["time_s"].get<double>(), 99.0 / 24.0);
+  EXPECT_DOUBLE_EQ(j["ticks"].get<double>(), 99.0 / 24.0 * 25.0);
+  EXPECT_EQ(j["clip"]["name"], "clip 0");
+  const glint::LoadedMesh character = glint::load_mesh(ninja);
+  const glint::LoadedMesh posed = glint::load_mesh(out);
+  ASSERT_EQ(posed.mesh.triangles, character.mesh.triangles);
+  const auto expected = glint::posed_positions(
+      character.scene.rig, glint::node_transforms(character.scene.rig, 0, 99.0 / 24.0 * 25.0));
+  EXPECT_EQ(posed.mesh.positions, expected);  // 9 digits: every float reads back exactly
+  double moved = 0;
+  for (std::size_t v = 0; v < expected.size(); ++v)
+    moved = std::max(moved, double(glm::distance(expected[v], character.mesh.positions[v])));
+  EXPECT_GT(moved, 0.5);  // the ninja is 9.6 units tall and mid-move at frame 100
+  std::filesystem::remove(out);
+
+  EXPECT_EQ(run("pose " + ninja + " --frame 1 --time 0 --out x.ply").status, 2);
+  EXPECT_EQ(run("pose " + ninja + " --frame 1").status, 2);
+  const CliRun bad_clip = run("pose " + ninja + " --clip Walk --frame 1 --out x.ply");
+  EXPECT_EQ(bad_clip.status, 2);
+  EXPECT_NE(bad_clip.err.find("no clip 'Walk' (the file's clips: 'clip 0'"), std::string::npos)
+      << bad_clip.err;
 }
 
 TEST(Cli, AMalformedSceneIsOneErrorLine) {
@@ -244,7 +276,7 @@ TEST(CliCheck, NamesEveryProblemOfEveryFile) {
 TEST(Cli, HelpDescribesEveryCommand) {
   const CliRun r = run("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* c : {"check", "info", "curvature", "probe"})
+  for (const char* c : {"check", "info", "curvature", "probe", "pose"})
     EXPECT_NE(r.out.find(c), std::string::npos);
   EXPECT_EQ(run("probe --help").status, 0);
 }

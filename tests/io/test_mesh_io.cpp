@@ -181,6 +181,22 @@ TEST(MeshIo, OpenModelsReportTheirBoundary) {
             4u);
 }
 
+TEST(MeshIo, SavedObjAndPlyReloadIdentically) {
+  const LoadedMesh original = load_mesh(test::model_path("cgal/cow.off"));
+  for (const char* ext : {".obj", ".ply", ".off"}) {
+    SCOPED_TRACE(ext);
+    const auto file =
+        std::filesystem::temp_directory_path() / (std::string("glint-saved-cow") + ext);
+    save_mesh(original.mesh, file);
+    const LoadedMesh again = load_mesh(file);
+    std::filesystem::remove(file);
+    EXPECT_EQ(again.mesh.positions, original.mesh.positions);  // 9 digits round-trip floats
+    EXPECT_EQ(again.mesh.triangles, original.mesh.triangles);
+  }
+  EXPECT_THROW(save_mesh(original.mesh, std::filesystem::temp_directory_path() / "cow.stl"),
+               InputError);
+}
+
 TEST(MeshIo, SavedOffReloadsIdentically) {
   const LoadedMesh original = load_mesh(test::model_path("cgal/cow.off"));
   const auto file = std::filesystem::temp_directory_path() / "glint-saved-cow.off";

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -19,6 +20,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include "glint/character/rig.hpp"
 #include "glint/io/mesh_io.hpp"
 #include "glint/mesh/bounds.hpp"
 
@@ -58,10 +60,19 @@ struct VtkScene {
   std::vector<std::array<glm::dvec3, 3>> triangles;
 };
 
-VtkScene read_with_vtk(const std::filesystem::path& file) {
+// The scene as vtkGLTFReader gives it; with `seconds`, posed at that time of animation 0.
+VtkScene read_with_vtk(const std::filesystem::path& file, std::optional<double> seconds = {}) {
   vtkNew<vtkGLTFReader> reader;
   reader->SetFileName(file.string().c_str());
-  reader->Update();
+  if (seconds) {
+    reader->SetFrameRate(60);
+    reader->ApplyDeformationsToGeometryOn();
+    reader->UpdateInformation();
+    reader->EnableAnimation(0);
+    reader->UpdateTimeStep(*seconds);
+  } else {
+    reader->Update();
+  }
   VtkScene out;
   vtkSmartPointer<vtkCompositeDataIterator> it;
   it.TakeReference(reader->GetOutput()->NewIterator());
@@ -141,6 +152,66 @@ TEST(SceneImportAgainstVtk, AMultiNodeGltfFlattensToTheSameWorldGeometry) {
     }
   }
   EXPECT_GE(double(matched), 0.999 * double(ours.mesh.face_count()));
+}
+
+TEST(SkinningAgainstVtk, APosedGltfAgreesWithVtksSkinningAtEveryTime) {
+  // assimp's simple_skin: a strip of 10 vertices on two joints, one 5.5 s rotation clip.
+  const std::filesystem::path file = test::model_path("assimp/glTF2/simple_skin/simple_skin.gltf");
+  const LoadedMesh ours = load_mesh(file);
+  const Rig& rig = ours.scene.rig;
+  ASSERT_TRUE(rig.skinned());
+  ASSERT_EQ(rig.mesh_position.size(), ours.mesh.vertex_count());
+  ASSERT_EQ(ours.scene.clips.size(), 1u);
+  const double rate = ours.scene.clips[0].ticks_per_second;
+  const double tolerance = 1e-4 * bounding_box(ours.mesh).diagonal();
+  double largest_motion = 0;
+  for (const double seconds : {0.0, 0.8, 1.7, 2.9, 4.1, 5.5}) {
+    SCOPED_TRACE(seconds);
+    const Array<glm::vec3> posed = posed_positions(rig, node_transforms(rig, 0, seconds * rate));
+    const VtkScene theirs = read_with_vtk(file, seconds);
+    ASSERT_FALSE(theirs.points.empty());
+    PointGrid their_points{tolerance, {}}, our_points{tolerance, {}};
+    for (const glm::dvec3& p : theirs.points)
+      their_points.add(p);
+    for (const glm::vec3& p : posed)
+      our_points.add(glm::dvec3(p));
+    for (std::size_t v = 0; v < posed.size(); ++v) {
+      EXPECT_TRUE(their_points.has_near(glm::dvec3(posed[v]))) << "vertex " << v;
+      largest_motion =
+          std::max(largest_motion, double(glm::distance(posed[v], ours.mesh.positions[v])));
+    }
+    for (const glm::dvec3& p : theirs.points)
+      EXPECT_TRUE(our_points.has_near(p));
+  }
+  // Not a still figure: the clip moves vertices by a good part of the strip's size.
+  EXPECT_GT(largest_motion, 0.2 * bounding_box(ours.mesh).diagonal());
+}
+
+TEST(SkinningAgainstVtk, TheRestPoseIsWhatVtkSkinsWithoutAClip) {
+  // Skinned at the nodes' rest transforms. A file's rest pose need not be its bind pose (the
+  // mesh as stored): simple_skin's is not, so the two readers must agree on it.
+  const std::filesystem::path file = test::model_path("assimp/glTF2/simple_skin/simple_skin.gltf");
+  const LoadedMesh ours = load_mesh(file);
+  const Array<glm::vec3> rest =
+      posed_positions(ours.scene.rig, node_transforms(ours.scene.rig, -1, 0));
+  const VtkScene theirs = read_with_vtk(file);
+  const double tolerance = 1e-4 * bounding_box(ours.mesh).diagonal();
+  PointGrid their_points{tolerance, {}};
+  for (const glm::dvec3& p : theirs.points)
+    their_points.add(p);
+  double moved = 0;
+  for (std::size_t v = 0; v < rest.size(); ++v) {
+    EXPECT_TRUE(their_points.has_near(glm::dvec3(rest[v]))) << "vertex " << v;
+    moved = std::max(moved, double(glm::distance(rest[v], ours.mesh.positions[v])));
+  }
+  EXPECT_GT(moved, 0.1);  // the rest pose bends the strip away from its bind pose
+  // The ninja's rest pose is its bind pose: skinned at rest, every vertex stays put.
+  const LoadedMesh ninja = load_mesh(test::model_path("irrlicht/ninja.b3d"));
+  const Array<glm::vec3> still =
+      posed_positions(ninja.scene.rig, node_transforms(ninja.scene.rig, -1, 0));
+  for (std::size_t v = 0; v < still.size(); ++v)
+    ASSERT_LT(glm::distance(still[v], ninja.mesh.positions[v]),
+              1e-4 * bounding_box(ninja.mesh).diagonal());
 }
 
 }  // namespace

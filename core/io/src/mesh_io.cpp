@@ -176,6 +176,28 @@ LoadedMesh load_mesh(const std::filesystem::path& file) {
   return load_mesh_from_bytes(std::string_view(bytes.data(), bytes.size()), format, name);
 }
 
+void save_mesh(const TriangleMesh& mesh, const std::filesystem::path& file) {
+  const MeshFormat format = mesh_format_for(file);
+  if (format == MeshFormat::Off) return save_mesh_off(mesh, file);
+  if (format != MeshFormat::Obj && format != MeshFormat::Ply)
+    throw InputError(file.string(), "", "Glint writes meshes as .off, .obj or .ply only");
+  write_file_atomically(file, [&](std::ostream& out) {
+    out.precision(9);
+    if (format == MeshFormat::Ply)
+      out << "ply\nformat ascii 1.0\nelement vertex " << mesh.vertex_count()
+          << "\nproperty float x\nproperty float y\nproperty float z\nelement face "
+          << mesh.face_count() << "\nproperty list uchar int vertex_indices\nend_header\n";
+    for (const glm::vec3& p : mesh.positions)
+      out << (format == MeshFormat::Obj ? "v " : "") << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    for (const glm::uvec3& t : mesh.triangles) {
+      if (format == MeshFormat::Obj)  // OBJ counts vertices from 1
+        out << "f " << t.x + 1 << ' ' << t.y + 1 << ' ' << t.z + 1 << '\n';
+      else
+        out << "3 " << t.x << ' ' << t.y << ' ' << t.z << '\n';
+    }
+  });
+}
+
 void save_mesh_off(const TriangleMesh& mesh, const std::filesystem::path& file) {
   write_file_atomically(file, [&](std::ostream& out) {
     out << "OFF\n" << mesh.vertex_count() << ' ' << mesh.face_count() << " 0\n";

@@ -118,27 +118,10 @@ class Flattener {
       if (scene_.mMaterials[m]) scene_.mMaterials[m]->Get(AI_MATKEY_NAME, material_name);
       material_names_[m] = or_numbered(material_name, "material", m);
     }
-    struct Pending {
-      const aiNode* node;
-      glm::dmat4 to_world;
-      int depth;
-    };
-    std::vector<Pending> stack{{scene_.mRootNode, to_glm(scene_.mRootNode->mTransformation), 0}};
-    while (!stack.empty()) {
-      const Pending p = stack.back();
-      stack.pop_back();
-      if (p.depth > kMaxNodeDepth)
-        throw InputError(
-            name_, "node '" + std::string(p.node->mName.C_Str()) + "'",
-            "the node tree is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
-      place_node(*p.node, p.to_world, out);
-      // Children in reverse onto the stack: they come off in the file's order.
-      for (unsigned c = p.node->mNumChildren; c-- > 0;) {
-        const aiNode* child = p.node->mChildren[c];
-        if (child)
-          stack.push_back({child, p.to_world * to_glm(child->mTransformation), p.depth + 1});
-      }
-    }
+    collect_nodes(out.scene.rig);
+    const std::vector<glm::dmat4> to_world = node_transforms(out.scene.rig, -1, 0);
+    for (std::size_t n = 0; n < tree_.size(); ++n)
+      place_node(*tree_[n], int(n), to_world[n], out);
     if (out.mesh.triangles.empty()) {
       if (skipped_meshes_ > 0)
         throw InputError(name_, "mesh '" + first_skipped_ + "'",
@@ -153,9 +136,68 @@ class Flattener {
   }
 
  private:
-  void place_node(const aiNode& node, const glm::dmat4& to_world, LoadedMesh& out) {
-    const std::size_t node_index = nodes_seen_++;
-    const std::string node_name = or_numbered(node.mName, "node", node_index);
+  // The node tree in depth-first order (a parent before its children, children in the file's
+  // order), as the rig's nodes.
+  void collect_nodes(Rig& rig) {
+    struct Pending {
+      const aiNode* node;
+      int parent;
+      int depth;
+    };
+    std::vector<Pending> stack{{scene_.mRootNode, -1, 0}};
+    while (!stack.empty()) {
+      const Pending p = stack.back();
+      stack.pop_back();
+      if (p.depth > kMaxNodeDepth)
+        throw InputError(
+            name_, "node '" + std::string(p.node->mName.C_Str()) + "'",
+            "the node tree is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
+      const int index = int(tree_.size());
+      tree_.push_back(p.node);
+      rig.nodes.push_back({or_numbered(p.node->mName, "node", std::size_t(index)), p.parent,
+                           to_glm(p.node->mTransformation)});
+      node_by_name_.try_emplace(std::string(p.node->mName.C_Str()), index);
+      // Children in reverse onto the stack: they come off in the file's order.
+      for (unsigned c = p.node->mNumChildren; c-- > 0;)
+        if (p.node->mChildren[c]) stack.push_back({p.node->mChildren[c], index, p.depth + 1});
+    }
+  }
+
+  // Per vertex of `mesh`: its bone weights, normalised to sum 1; the bones join the rig.
+  std::vector<std::vector<BoneWeight>> bone_weights(const aiMesh& mesh,
+                                                    const std::string& mesh_name, Rig& rig) {
+    std::vector<std::vector<BoneWeight>> weights(mesh.mNumBones > 0 ? mesh.mNumVertices : 0);
+    for (unsigned b = 0; b < mesh.mNumBones; ++b) {
+      const aiBone* bone = mesh.mBones[b];
+      if (!bone) continue;
+      const auto node = node_by_name_.find(std::string(bone->mName.C_Str()));
+      if (node == node_by_name_.end())
+        throw InputError(name_, "mesh '" + mesh_name + "' bone '" + bone->mName.C_Str() + "'",
+                         "the bone names no node of the scene");
+      const auto index = std::uint32_t(rig.bones.size());
+      rig.bones.push_back({node->second, to_glm(bone->mOffsetMatrix)});
+      for (unsigned w = 0; w < bone->mNumWeights; ++w) {
+        const aiVertexWeight& vw = bone->mWeights[w];
+        if (vw.mVertexId >= mesh.mNumVertices)
+          throw InputError(name_, "mesh '" + mesh_name + "' bone '" + bone->mName.C_Str() + "'",
+                           "weights vertex " + std::to_string(vw.mVertexId) + " of "
+                               + std::to_string(mesh.mNumVertices));
+        if (!(vw.mWeight > 0)) continue;  // zero, negative or NaN: no influence
+        weights[vw.mVertexId].push_back({index, vw.mWeight});
+      }
+    }
+    for (std::vector<BoneWeight>& list : weights) {
+      float sum = 0;
+      for (const BoneWeight& w : list)
+        sum += w.weight;
+      for (BoneWeight& w : list)
+        w.weight /= sum;
+    }
+    return weights;
+  }
+
+  void place_node(const aiNode& node, int node_index, const glm::dmat4& to_world, LoadedMesh& out) {
+    const std::string node_name = out.scene.rig.nodes[std::size_t(node_index)].name;
     // The meshes one node places share welded vertices: exporters split one object into a mesh
     // per material, and its seams must stay closed.
     std::unordered_map<std::array<std::uint32_t, 3>, Index, KeyHash> welded;
@@ -181,6 +223,8 @@ class Flattener {
                           : "material " + std::to_string(mesh.mMaterialIndex);
       part.node = node_name;
       const auto part_index = std::uint32_t(out.scene.parts.size());
+      const std::vector<std::vector<BoneWeight>> weights =
+          bone_weights(mesh, mesh_name, out.scene.rig);
       std::vector<Index> vertex_of(mesh.mNumVertices, kNoIndex);
       for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
         const aiFace& face = mesh.mFaces[f];
@@ -193,8 +237,13 @@ class Flattener {
             throw InputError(name_, "mesh '" + mesh_name + "' face " + std::to_string(f),
                              "corner " + std::to_string(v) + " is past the mesh's "
                                  + std::to_string(mesh.mNumVertices) + " vertices");
-          if (vertex_of[v] == kNoIndex)
+          if (vertex_of[v] == kNoIndex) {
+            const std::size_t before = out.mesh.positions.size();
             vertex_of[v] = weld(mesh.mVertices[v], to_world, welded, out.mesh, mesh_name, v);
+            if (out.mesh.positions.size() > before)  // a new vertex: how it moves
+              add_rig_vertex(out.scene.rig, node_index, mesh.mVertices[v],
+                             weights.empty() ? nullptr : &weights[v]);
+          }
           t[c] = vertex_of[v];
         }
         if (mirrored) std::swap(t[1], t[2]);
@@ -208,6 +257,16 @@ class Flattener {
       }
       out.scene.parts.push_back(std::move(part));
     }
+  }
+
+  static void add_rig_vertex(Rig& rig, int node, const aiVector3D& p,
+                             const std::vector<BoneWeight>* weights) {
+    rig.vertex_node.push_back(node);
+    rig.mesh_position.push_back(glm::vec3(p.x, p.y, p.z));
+    if (weights)
+      for (const BoneWeight& w : *weights)
+        rig.weights.push_back(w);
+    rig.weight_offsets.push_back(std::uint32_t(rig.weights.size()));
   }
 
   struct KeyHash {
@@ -270,6 +329,7 @@ class Flattener {
       clip.bone_channels = animation->mNumChannels;
       clip.morph_channels = animation->mNumMorphMeshChannels;
       s.clips.push_back(std::move(clip));
+      s.rig.clip_tracks.push_back(tracks_of(*animation));
     }
     LoadReport& r = out.report;
     r.polygons_read = triangles_read_;
@@ -288,10 +348,39 @@ class Flattener {
                              + " frames per second assumed");
   }
 
+  // The keys of the nodes a clip moves; a channel naming no node is left out.
+  std::vector<NodeTrack> tracks_of(const aiAnimation& animation) const {
+    std::vector<NodeTrack> tracks;
+    for (unsigned c = 0; c < animation.mNumChannels; ++c) {
+      const aiNodeAnim* channel = animation.mChannels[c];
+      if (!channel) continue;
+      const auto node = node_by_name_.find(std::string(channel->mNodeName.C_Str()));
+      if (node == node_by_name_.end()) continue;
+      NodeTrack t;
+      t.node = node->second;
+      for (unsigned k = 0; k < channel->mNumPositionKeys; ++k) {
+        const aiVectorKey& key = channel->mPositionKeys[k];
+        t.position.push_back({key.mTime, glm::dvec3(key.mValue.x, key.mValue.y, key.mValue.z)});
+      }
+      for (unsigned k = 0; k < channel->mNumScalingKeys; ++k) {
+        const aiVectorKey& key = channel->mScalingKeys[k];
+        t.scale.push_back({key.mTime, glm::dvec3(key.mValue.x, key.mValue.y, key.mValue.z)});
+      }
+      for (unsigned k = 0; k < channel->mNumRotationKeys; ++k) {
+        const aiQuatKey& key = channel->mRotationKeys[k];
+        t.rotation.push_back(
+            {key.mTime, glm::dquat(key.mValue.w, key.mValue.x, key.mValue.y, key.mValue.z)});
+      }
+      tracks.push_back(std::move(t));
+    }
+    return tracks;
+  }
+
   const aiScene& scene_;
   const std::string& name_;
+  std::vector<const aiNode*> tree_;
+  std::unordered_map<std::string, int> node_by_name_;
   std::vector<std::string> material_names_;
-  std::size_t nodes_seen_ = 0;
   std::size_t skipped_meshes_ = 0;
   std::string first_skipped_;
   std::size_t triangles_read_ = 0;

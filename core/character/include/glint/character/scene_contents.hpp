@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "glint/character/rig.hpp"
 #include "glint/mesh/array.hpp"
 
 namespace glint {
@@ -44,6 +45,7 @@ struct SceneContents {
   std::vector<std::string> bones;  // distinct bone names over all meshes, in first-use order
   std::size_t morph_targets = 0;   // over all meshes
   std::vector<AnimationClip> clips;
+  Rig rig;  // what poses the flattened mesh: nodes, bones, weights, the clips' keys
 
   bool empty() const { return parts.empty(); }
   friend bool operator==(const SceneContents&, const SceneContents&) = default;

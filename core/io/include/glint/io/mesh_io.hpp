@@ -50,5 +50,8 @@ LoadedMesh load_mesh_from_bytes(std::string_view bytes, MeshFormat format, const
 
 // Writes an ASCII OFF file atomically (temporary file, then rename).
 void save_mesh_off(const TriangleMesh& mesh, const std::filesystem::path& file);
+// Writes ASCII OFF, OBJ or PLY by the file's extension, atomically, with 9 significant digits
+// (a float reads back exactly); throws InputError for another extension.
+void save_mesh(const TriangleMesh& mesh, const std::filesystem::path& file);
 
 }  // namespace glint

@@ -1,0 +1,96 @@
+#include "glint/character/rig.hpp"
+
+#include <algorithm>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+
+namespace glint {
+
+namespace {
+
+// The value of a key list at `ticks`: the end keys hold outside their range, `mix` blends two.
+template <typename T, typename Mix>
+T sample(const std::vector<TimedKey<T>>& keys, double ticks, const T& rest, Mix mix) {
+  if (keys.empty()) return rest;
+  if (ticks <= keys.front().ticks) return keys.front().value;
+  if (ticks >= keys.back().ticks) return keys.back().value;
+  const auto after = std::upper_bound(keys.begin(), keys.end(), ticks,
+                                      [](double t, const TimedKey<T>& k) { return t < k.ticks; });
+  const auto before = after - 1;
+  const double span = after->ticks - before->ticks;
+  const double u = span > 0 ? (ticks - before->ticks) / span : 0.0;
+  return mix(before->value, after->value, u);
+}
+
+// Translation, rotation and scale of a transform without shear: scale from the columns' lengths
+// (one negated when the transform mirrors), rotation from the columns scaled back.
+void decompose(const glm::dmat4& m, glm::dvec3& t, glm::dquat& r, glm::dvec3& s) {
+  t = glm::dvec3(m[3]);
+  glm::dmat3 basis(m);
+  s = glm::dvec3(glm::length(basis[0]), glm::length(basis[1]), glm::length(basis[2]));
+  if (glm::determinant(basis) < 0) s.x = -s.x;
+  for (int c = 0; c < 3; ++c)
+    if (s[c] != 0) basis[c] /= s[c];
+  r = glm::normalize(glm::quat_cast(basis));
+}
+
+glm::dmat4 compose(const glm::dvec3& t, const glm::dquat& r, const glm::dvec3& s) {
+  return glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
+}
+
+}  // namespace
+
+std::vector<glm::dmat4> node_transforms(const Rig& rig, int clip, double ticks) {
+  std::vector<glm::dmat4> local(rig.nodes.size());
+  for (std::size_t n = 0; n < rig.nodes.size(); ++n)
+    local[n] = rig.nodes[n].rest;
+  if (clip >= 0 && std::size_t(clip) < rig.clip_tracks.size())
+    for (const NodeTrack& track : rig.clip_tracks[std::size_t(clip)]) {
+      if (track.node < 0 || std::size_t(track.node) >= rig.nodes.size()) continue;
+      // What the track leaves out keeps the rest value, taken apart from the rest transform.
+      glm::dvec3 translation, scale;
+      glm::dquat rotation;
+      decompose(rig.nodes[std::size_t(track.node)].rest, translation, rotation, scale);
+      const glm::dvec3 t = sample(
+          track.position, ticks, translation,
+          [](const glm::dvec3& a, const glm::dvec3& b, double u) { return glm::mix(a, b, u); });
+      const glm::dvec3 s = sample(
+          track.scale, ticks, scale,
+          [](const glm::dvec3& a, const glm::dvec3& b, double u) { return glm::mix(a, b, u); });
+      const glm::dquat r = sample(track.rotation, ticks, rotation,
+                                  [](const glm::dquat& a, const glm::dquat& b, double u) {
+                                    return glm::normalize(glm::slerp(a, b, u));
+                                  });
+      local[std::size_t(track.node)] = compose(t, r, s);
+    }
+  std::vector<glm::dmat4> world(rig.nodes.size());
+  for (std::size_t n = 0; n < rig.nodes.size(); ++n) {
+    const int parent = rig.nodes[n].parent;
+    world[n] = parent >= 0 ? world[std::size_t(parent)] * local[n] : local[n];
+  }
+  return world;
+}
+
+Array<glm::vec3> posed_positions(const Rig& rig, const std::vector<glm::dmat4>& to_world) {
+  std::vector<glm::dmat4> skin(rig.bones.size());
+  for (std::size_t b = 0; b < rig.bones.size(); ++b)
+    skin[b] = to_world[std::size_t(rig.bones[b].node)] * rig.bones[b].offset;
+  const std::size_t n = rig.mesh_position.size();
+  Array<glm::vec3> out(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    const glm::dvec4 p(glm::dvec3(rig.mesh_position[v]), 1.0);
+    const std::uint32_t begin = rig.weight_offsets[v], end = rig.weight_offsets[v + 1];
+    glm::dvec3 q(0.0);
+    if (begin == end) {
+      q = glm::dvec3(to_world[std::size_t(rig.vertex_node[v])] * p);
+    } else {
+      for (std::uint32_t k = begin; k < end; ++k)
+        q += double(rig.weights[k].weight) * glm::dvec3(skin[rig.weights[k].bone] * p);
+    }
+    out[v] = glm::vec3(q);
+  }
+  return out;
+}
+
+}  // namespace glint
