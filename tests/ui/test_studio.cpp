@@ -1474,8 +1474,11 @@ class StudioTest : public QObject {
                             [](HighlightLayer& l) { l.texture = "builtin:rounded-square"; });
     f.mark_layer(0);
     auto check = [&](const char* step) {
-      const QImage frame = f.grab().convertToFormat(QImage::Format_RGB32);
-      const auto& gizmo = f.viewport().projector_gizmo();
+      // The gizmo as this frame drew it: read before any further event (a late layout or a
+      // solve finishing) can move it after the frame was grabbed.
+      QApplication::processEvents();
+      const QImage frame = f.viewport().grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+      const auto gizmo = f.viewport().projector_gizmo();
       QVERIFY2(gizmo && gizmo->valid, step);
       const double ratio = f.viewport().pixel_ratio();
       // Distance outside the quad (≤ 0 inside), in logical pixels, whatever its winding.
