@@ -2,8 +2,10 @@
 # from (mesh, material, node), its skeleton and morph targets, its animation clips — and posing
 # it at a time of a clip (node transforms, linear blend skinning). Needs
 # glint_mesh and glint_animation. No Qt, no VTK, no file formats (the importers are in core/io).
+find_package(OpenMP REQUIRED)
+
 glint_core_room(character
   SOURCES
     src/rig.cpp
     src/scene_contents.cpp
-  LINKS PUBLIC glint::mesh glint::animation)
+  LINKS PUBLIC glint::mesh glint::animation PRIVATE OpenMP::OpenMP_CXX)

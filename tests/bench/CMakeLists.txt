@@ -6,7 +6,7 @@ target_link_libraries(glint_bench_models PUBLIC glint::core)
 target_compile_definitions(glint_bench_models PUBLIC GLINT_MODELS_DIR="${GLINT_MODELS_DIR}")
 glint_target_defaults(glint_bench_models)
 
-foreach(name bench_animation bench_geometry bench_probe)
+foreach(name bench_animation bench_character bench_geometry bench_probe)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE glint_bench_models benchmark::benchmark_main)
   glint_target_defaults(${name})

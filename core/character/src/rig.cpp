@@ -76,19 +76,22 @@ Array<glm::vec3> posed_positions(const Rig& rig, const std::vector<glm::dmat4>& 
   std::vector<glm::dmat4> skin(rig.bones.size());
   for (std::size_t b = 0; b < rig.bones.size(); ++b)
     skin[b] = to_world[std::size_t(rig.bones[b].node)] * rig.bones[b].offset;
-  const std::size_t n = rig.mesh_position.size();
-  Array<glm::vec3> out(n);
-  for (std::size_t v = 0; v < n; ++v) {
-    const glm::dvec4 p(glm::dvec3(rig.mesh_position[v]), 1.0);
-    const std::uint32_t begin = rig.weight_offsets[v], end = rig.weight_offsets[v + 1];
+  const auto n = std::int64_t(rig.mesh_position.size());
+  Array<glm::vec3> out(static_cast<std::size_t>(n));
+  // Every vertex on its own: as many threads as the machine has.
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < n; ++v) {
+    const auto i = std::size_t(v);
+    const glm::dvec4 p(glm::dvec3(rig.mesh_position[i]), 1.0);
+    const std::uint32_t begin = rig.weight_offsets[i], end = rig.weight_offsets[i + 1];
     glm::dvec3 q(0.0);
     if (begin == end) {
-      q = glm::dvec3(to_world[std::size_t(rig.vertex_node[v])] * p);
+      q = glm::dvec3(to_world[std::size_t(rig.vertex_node[i])] * p);
     } else {
       for (std::uint32_t k = begin; k < end; ++k)
         q += double(rig.weights[k].weight) * glm::dvec3(skin[rig.weights[k].bone] * p);
     }
-    out[v] = glm::vec3(q);
+    out[i] = glm::vec3(q);
   }
   return out;
 }

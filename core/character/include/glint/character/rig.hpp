@@ -74,7 +74,8 @@ struct Rig {
 // end key holds.
 std::vector<glm::dmat4> node_transforms(const Rig& rig, int clip, double ticks);
 
-// The flattened mesh's vertex positions for the node transforms of node_transforms().
+// The flattened mesh's vertex positions for the node transforms of node_transforms(); vertices
+// are posed in parallel.
 Array<glm::vec3> posed_positions(const Rig& rig, const std::vector<glm::dmat4>& to_world);
 
 }  // namespace glint
