@@ -265,9 +265,16 @@ class StudioTest : public QObject {
     QVERIFY(open_bear(f));
     f.document().edit_layer(0, "Rename", [](HighlightLayer& l) { l.name = "Kept"; });
     const HighlightDocument kept = f.document().highlights();
+    std::vector<std::filesystem::path> broken;
     for (const char* name :
-         {"truncated_faces.off", "nan.off", "huge_claim.ply", "no_faces.obj", "missing.obj"}) {
-      const std::filesystem::path bad = kBadData / name;
+         {"truncated_faces.off", "nan.off", "huge_claim.ply", "no_faces.obj", "missing.obj"})
+      broken.push_back(kBadData / name);
+    // Malformed characters of assimp's own corpus.
+    for (const char* name :
+         {"RecursiveNodes/RecursiveNodes.gltf", "BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
+          "MissingBin/BoxTextured.gltf"})
+      broken.push_back(std::filesystem::path(GLINT_MODELS_DIR) / "assimp/bad/glTF2" / name);
+    for (const std::filesystem::path& bad : broken) {
       QVERIFY(!f.open(bad));
       QVERIFY(f.error_text.has_value());
       QVERIFY2(f.error_text->contains(QString::fromStdString(bad.filename().string())),
