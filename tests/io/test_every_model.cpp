@@ -2,7 +2,6 @@
 // curvature and the probe give finite values on it.
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -11,6 +10,7 @@
 #include "glint/highlights/projector.hpp"
 #include "glint/io/mesh_io.hpp"
 #include "glint/io/mesh_report.hpp"
+#include "glint/mesh/error.hpp"
 
 #include "models.hpp"
 
@@ -33,11 +33,11 @@ std::vector<std::string> fetched_models() {
     const std::string relative = std::filesystem::relative(entry.path(), root).string();
     if (relative.find("bad/") != std::string::npos || relative[0] == '.') continue;
     // A scene's buffers (.bin) load with it, not on their own.
-    std::string ext = entry.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const auto& readable = mesh_file_extensions();
-    if (std::find(readable.begin(), readable.end(), ext) == readable.end()) continue;
+    try {
+      mesh_format_for(entry.path());
+    } catch (const InputError&) {
+      continue;
+    }
     models.push_back(relative);
   }
   std::sort(models.begin(), models.end());

@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 
 #include "glint/highlights/builtin_id.hpp"
+#include "glint/io/document_check.hpp"
 #include "glint/render/highlight_textures.hpp"
 #include "glint/shot/document_channels.hpp"
 
@@ -216,10 +217,7 @@ PropertiesPanel::PropertiesPanel(StudioDocument& document, QWidget* parent)
     const SceneContents& scene = document_.model().scene;
     document_.edit_layer(document_.current_layer(), tr("Set Region to Part"),
                          [&](HighlightLayer& l) {
-                           l.region = LayerRegion{};
-                           l.region.kind = LayerRegion::Kind::Part;
-                           l.region.part = name;
-                           l.region.faces = faces_named(scene, name);
+                           l.region = part_region(scene, name);
                            l.anchor.reset();  // the broadest maximum of the part
                          });
   });

@@ -11,6 +11,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "glint/io/document_check.hpp"
 #include "glint/io/mesh_report.hpp"
 
 #include "document/studio_document.hpp"
@@ -298,10 +299,7 @@ void StudioViewport::pick_region_at(const QPointF& p) {
     // A character's part by its material: "the sword's material", as artists name it.
     const std::string& name = scene.parts[scene.face_part[hit->face]].material;
     document_.edit_layer(layer, tr("Set Region to Part"), [&](HighlightLayer& l) {
-      l.region = LayerRegion{};
-      l.region.kind = LayerRegion::Kind::Part;
-      l.region.part = name;
-      l.region.faces = faces_named(scene, name);
+      l.region = part_region(scene, name);
       l.anchor = SurfacePoint{hit->face, hit->alpha, hit->beta};
     });
     Q_EMIT status_message(tr("Region: part '%1' (%n face(s))", nullptr,

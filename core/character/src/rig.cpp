@@ -52,12 +52,11 @@ std::vector<glm::dmat4> node_transforms(const Rig& rig, int clip, double ticks) 
       glm::dvec3 translation, scale;
       glm::dquat rotation;
       decompose(rig.nodes[std::size_t(track.node)].rest, translation, rotation, scale);
-      const glm::dvec3 t = sample(
-          track.position, ticks, translation,
-          [](const glm::dvec3& a, const glm::dvec3& b, double u) { return glm::mix(a, b, u); });
-      const glm::dvec3 s = sample(
-          track.scale, ticks, scale,
-          [](const glm::dvec3& a, const glm::dvec3& b, double u) { return glm::mix(a, b, u); });
+      const auto lerp = [](const glm::dvec3& a, const glm::dvec3& b, double u) {
+        return glm::mix(a, b, u);
+      };
+      const glm::dvec3 t = sample(track.position, ticks, translation, lerp);
+      const glm::dvec3 s = sample(track.scale, ticks, scale, lerp);
       const glm::dquat r = sample(track.rotation, ticks, rotation,
                                   [](const glm::dquat& a, const glm::dquat& b, double u) {
                                     return glm::normalize(glm::slerp(a, b, u));

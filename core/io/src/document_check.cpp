@@ -60,10 +60,17 @@ std::vector<DocumentWarning> check_document_fits_model(const HighlightDocument& 
   return warnings;
 }
 
+LayerRegion part_region(const SceneContents& scene, const std::string& name) {
+  LayerRegion region;
+  region.kind = LayerRegion::Kind::Part;
+  region.part = name;
+  region.faces = faces_named(scene, name);
+  return region;
+}
+
 void resolve_part_regions(HighlightDocument& document, const SceneContents& scene) {
   for (HighlightLayer& l : document.layers)
-    if (l.region.kind == LayerRegion::Kind::Part)
-      l.region.faces = faces_named(scene, l.region.part);
+    if (l.region.kind == LayerRegion::Kind::Part) l.region = part_region(scene, l.region.part);
 }
 
 }  // namespace glint

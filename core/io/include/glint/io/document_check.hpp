@@ -25,7 +25,10 @@ std::vector<DocumentWarning> check_document_fits_model(const HighlightDocument& 
                                                        std::size_t component_count,
                                                        const SceneContents& scene);
 
-// Gives every region that names a part the faces of that part (faces_named); a name no part has
+// The region of the part named `name` (a material, mesh or node of `scene`), with its faces.
+LayerRegion part_region(const SceneContents& scene, const std::string& name);
+
+// Gives every region that names a part the faces of that part (part_region); a name no part has
 // gets none (check_document_fits_model says so). Other regions are left alone.
 void resolve_part_regions(HighlightDocument& document, const SceneContents& scene);
 
