@@ -12,11 +12,15 @@ float BoundingBox::diagonal() const {
 }
 
 BoundingBox bounding_box(const TriangleMesh& mesh) {
+  return bounding_box(mesh, mesh.positions);
+}
+
+BoundingBox bounding_box(const TriangleMesh& mesh, const Array<glm::vec3>& positions) {
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
   for (const glm::uvec3& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) {
-      lo = glm::min(lo, mesh.positions[t[k]]);
-      hi = glm::max(hi, mesh.positions[t[k]]);
+      lo = glm::min(lo, positions[t[k]]);
+      hi = glm::max(hi, positions[t[k]]);
     }
   if (mesh.triangles.empty()) return {};
   return {lo, hi};

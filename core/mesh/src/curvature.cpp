@@ -5,6 +5,8 @@
 #include <cmath>
 #include <omp.h>
 #include <span>
+#include <stdexcept>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -41,11 +43,13 @@ glm::vec3 canonical_sign(const glm::vec3& d) {
   return lead < 0.f ? -d : d;
 }
 
-// What the per-vertex sums need of each edge beyond its end points, computed once per pose.
-struct EdgeMeasure {
-  float beta_per_length;  // β/|e|: dihedral angle (signed or not) over length; 0 at boundary,
-                          // non-manifold and zero-length edges
-  float area;             // a third of the incident faces' areas
+// An edge's terms in eq. 11's sums, computed once per pose: (β/|e|)·e eᵀ (e the edge's vector;
+// β the dihedral angle, signed or not; 0 at boundary, non-manifold and zero-length edges) and a
+// third of its faces' areas. A ball weighs them by the share of the edge inside it:
+// β·|e ∩ B|·ē ēᵀ = (|e ∩ B|/|e|)·(β/|e|)·e eᵀ, and the area share scales with |e ∩ B|/|e|.
+struct EdgeTerm {
+  float xx, xy, xz, yy, yz, zz;
+  float area;
 };
 
 float face_area(const TriangleMesh& mesh, Index f) {
@@ -71,50 +75,68 @@ float dihedral_angle(const TriangleMesh& mesh, const MeshTopology& topo,
   return side <= 0.f ? angle : -angle;
 }
 
-EdgeMeasure measure_edge(const TriangleMesh& mesh, const MeshTopology& topo,
-                         const Array<glm::vec3>& face_normals, std::size_t e, bool signed_angles) {
+EdgeTerm edge_term(const TriangleMesh& mesh, const MeshTopology& topo,
+                   const Array<glm::vec3>& face_normals, std::size_t e, bool signed_angles) {
   const glm::uvec2 faces = topo.edge_faces[e];
   float area = face_area(mesh, faces.x);
   if (faces.y != kNoIndex) area += face_area(mesh, faces.y);
   const glm::uvec2 ab = topo.edges[e];
-  const float length = glm::length(mesh.positions[ab.y] - mesh.positions[ab.x]);
+  const glm::vec3 d = mesh.positions[ab.y] - mesh.positions[ab.x];
+  const float length = glm::length(d);
   const float beta = dihedral_angle(mesh, topo, face_normals, e, signed_angles);
-  return {length > 0.f ? beta / length : 0.f, area / 3.f};
+  const float w = length > 0.f ? beta / length : 0.f;
+  return {w * d.x * d.x, w * d.x * d.y, w * d.x * d.z, w * d.y * d.y,
+          w * d.y * d.z, w * d.z * d.z, area / 3.f};
 }
 
-Array<EdgeMeasure> measure_edges(const TriangleMesh& mesh, const MeshTopology& topo,
-                                 const Array<glm::vec3>& face_normals, bool signed_angles) {
-  Array<EdgeMeasure> measures(topo.edges.size());
+void edge_terms(const TriangleMesh& mesh, const MeshTopology& topo,
+                const Array<glm::vec3>& face_normals, bool signed_angles, Array<EdgeTerm>& terms) {
+  terms.resize(topo.edges.size());
   const auto ne = static_cast<std::ptrdiff_t>(topo.edges.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t e = 0; e < ne; ++e)
-    measures[e] = measure_edge(mesh, topo, face_normals, std::size_t(e), signed_angles);
-  return measures;
+    terms[e] = edge_term(mesh, topo, face_normals, std::size_t(e), signed_angles);
 }
 
-// Sums eq. 11 (or 12) over the ball around a point; one per thread, reused across balls.
-// `Measure` gives an edge's EdgeMeasure: looked up for the per-vertex field, computed on the fly
-// for single points (each edge of a ball is visited once).
-template <typename Measure>
-class BallAccumulator {
- public:
-  BallAccumulator(const TriangleMesh& mesh, const MeshTopology& topo, Measure measure, float radius,
-                  CurvatureEstimator estimator)
-      : mesh_(mesh),
-        topo_(topo),
-        measure_(measure),
-        radius_(radius),
-        estimator_(estimator),
-        stamp_(mesh.vertex_count(), 0) {}
+// Eq. 11's running sums over a ball: the tensor's six entries and the area.
+struct TensorSums {
+  float xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0, area = 0;
 
-  SymmetricTensor tensor_at(Index v) {
-    const Index seeds[1] = {v};
-    return tensor_around(mesh_.positions[v], seeds);
+  // One edge, a `share` of it inside the ball.
+  void add(const EdgeTerm& t, float share) {
+    xx += share * t.xx;
+    xy += share * t.xy;
+    xz += share * t.xz;
+    yy += share * t.yy;
+    yz += share * t.yz;
+    zz += share * t.zz;
+    area += share * t.area;
   }
 
+  SymmetricTensor tensor() const {
+    if (!(area > 0.f)) return {};
+    const float s = 1.f / area;
+    return {xx * s, xy * s, xz * s, yy * s, yz * s, zz * s};
+  }
+};
+
+// Walks the ball around a point: every edge it reaches, with the share of the edge inside (the
+// weight eq. 11 or 12 gives it). One per thread, reused across balls.
+class BallWalker {
+ public:
+  BallWalker(const Array<glm::vec3>& positions, const MeshTopology& topo, float radius,
+             CurvatureEstimator estimator)
+      : positions_(positions),
+        topo_(topo),
+        radius_(radius),
+        estimator_(estimator),
+        stamp_(positions.size(), 0) {}
+
   // The ball around any point, reached from `seeds` (vertices next to the point, treated as
-  // inside even when the ball is smaller than their distance to it).
-  SymmetricTensor tensor_around(const glm::vec3& centre, std::span<const Index> seeds) {
+  // inside even when the ball is smaller than their distance to it). `visit(edge, share)` sees
+  // each edge once.
+  template <typename Visit>
+  void walk(const glm::vec3& centre, std::span<const Index> seeds, Visit&& visit) {
     const float r2 = radius_ * radius_;
     // Each vertex met is classified once per ball: stamp 2g marks "inside", 2g + 1 "outside".
     generation_ += 2;
@@ -125,18 +147,17 @@ class BallAccumulator {
       inside_.push_back(seed);
       stamp_[seed] = in;
     }
-    float xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0, area = 0;
     // One pass grows the set of vertices in the ball that the surface connects to v (not the far
-    // side of a thin part) and sums their edges: an edge with both ends inside is counted from
+    // side of a thin part) and visits their edges: an edge with both ends inside is visited from
     // its smaller end, an edge leaving the ball from its inside end.
     for (std::size_t i = 0; i < inside_.size(); ++i) {
       const Index u = inside_[i];
-      const glm::vec3 pu = mesh_.positions[u];
+      const glm::vec3 pu = positions_[u];
       for (Index k = topo_.vertex_offsets[u]; k < topo_.vertex_offsets[u + 1]; ++k) {
         const Index w = topo_.vertex_neighbors[k];
         std::uint32_t& stamp = stamp_[w];
         if (stamp != in && stamp != out) {
-          const glm::vec3 dc = mesh_.positions[w] - centre;
+          const glm::vec3 dc = positions_[w] - centre;
           if (glm::dot(dc, dc) <= r2) {
             stamp = in;
             inside_.push_back(w);
@@ -145,24 +166,11 @@ class BallAccumulator {
           }
         }
         const bool w_inside = stamp == in;
-        if (w_inside && w < u) continue;  // counted from w
-        const EdgeMeasure m = measure_(topo_.vertex_edges[k]);
-        const glm::vec3 d = mesh_.positions[w] - pu;
-        // β·|e ∩ B|·ē ēᵀ = (β/|e|)·(|e ∩ B|/|e|)·d dᵀ, and the area share scales with |e ∩ B|/|e|.
-        const float fraction = weighted_fraction(pu, d, w_inside, centre);
-        const float wb = m.beta_per_length * fraction;
-        xx += wb * d.x * d.x;
-        xy += wb * d.x * d.y;
-        xz += wb * d.x * d.z;
-        yy += wb * d.y * d.y;
-        yz += wb * d.y * d.z;
-        zz += wb * d.z * d.z;
-        area += m.area * fraction;
+        if (w_inside && w < u) continue;  // visited from w
+        const glm::vec3 d = positions_[w] - pu;
+        visit(topo_.vertex_edges[k], weighted_fraction(pu, d, w_inside, centre));
       }
     }
-    if (!(area > 0.f)) return {};
-    const float s = 1.f / area;
-    return {xx * s, xy * s, xz * s, yy * s, yz * s, zz * s};
   }
 
  private:
@@ -204,9 +212,8 @@ class BallAccumulator {
     return std::clamp(t, 0.f, 1.f);
   }
 
-  const TriangleMesh& mesh_;
+  const Array<glm::vec3>& positions_;
   const MeshTopology& topo_;
-  Measure measure_;
   float radius_;
   CurvatureEstimator estimator_;
   Array<std::uint32_t> stamp_;
@@ -246,6 +253,40 @@ SymmetricTensor tangent_tensor(const PrincipalCurvature& p) {
           p.kmax * a.y * a.z + p.kmin * b.y * b.z, p.kmax * a.z * a.z + p.kmin * b.z * b.z};
 }
 
+namespace {
+
+// Runs `work(first, last)` over [0, count) in chunks on every core, with progress after each
+// chunk and cancellation by `progress` returning false.
+template <typename Work>
+void for_chunks(std::size_t count, const Progress& progress, Work&& work) {
+  constexpr std::size_t kChunk = 2048;
+  const auto chunks = static_cast<std::ptrdiff_t>((count + kChunk - 1) / kChunk);
+  std::atomic<std::size_t> done{0};
+  std::atomic<bool> cancelled{false};
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t chunk = 0; chunk < chunks; ++chunk) {
+    if (cancelled.load(std::memory_order_relaxed)) continue;
+    const std::size_t first = std::size_t(chunk) * kChunk, last = std::min(count, first + kChunk);
+    work(std::size_t(chunk), first, last);
+    const std::size_t finished = done.fetch_add(last - first) + (last - first);
+    if (progress && omp_get_thread_num() == 0 && !progress(double(finished) / double(count)))
+      cancelled = true;
+  }
+  if (cancelled) throw Cancelled();
+  if (progress) progress(1.0);
+}
+
+// Vertices are visited in a spatial order so that consecutive balls share cached edges and
+// positions, whatever the file's vertex order; results still go to each vertex's own slot.
+const Array<Index>& spatial_order(const Array<glm::vec3>& positions, const Array<Index>* given,
+                                  Array<Index>& own) {
+  if (given && given->size() == positions.size()) return *given;
+  own = detail::morton_order(positions);
+  return own;
+}
+
+}  // namespace
+
 CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshTopology& topology,
                                  const Array<glm::vec3>& face_normals,
                                  const Array<glm::vec3>& vertex_normals,
@@ -254,43 +295,102 @@ CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshTopology& t
   CurvatureField field;
   field.options = options;
   field.radius = resolve_curvature_radius(options, mean_edge_length);
-  const Array<EdgeMeasure> edges =
-      measure_edges(mesh, topology, face_normals, options.signed_angles);
+  Array<EdgeTerm> edges;
+  edge_terms(mesh, topology, face_normals, options.signed_angles, edges);
   const std::size_t nv = mesh.vertex_count();
   field.principal.resize(nv);
-
-  // Vertices are visited in a spatial order so that consecutive balls share cached edges and
-  // positions, whatever the file's vertex order; results still go to each vertex's own slot.
   Array<Index> own_order;
-  if (!visit_order || visit_order->size() != nv) {
-    own_order = detail::morton_order(mesh.positions);
-    visit_order = &own_order;
-  }
-  const Array<Index>& order = *visit_order;
-  constexpr std::size_t kChunk = 2048;
-  const auto chunks = static_cast<std::ptrdiff_t>((nv + kChunk - 1) / kChunk);
-  std::atomic<std::size_t> done{0};
-  std::atomic<bool> cancelled{false};
-#pragma omp parallel
-  {
-    auto lookup = [&edges](Index e) { return edges[e]; };
-    BallAccumulator ball(mesh, topology, lookup, float(field.radius), options.estimator);
-#pragma omp for schedule(dynamic, 1)
-    for (std::ptrdiff_t chunk = 0; chunk < chunks; ++chunk) {
-      if (cancelled.load(std::memory_order_relaxed)) continue;
-      const std::size_t first = std::size_t(chunk) * kChunk, last = std::min(nv, first + kChunk);
-      for (std::size_t i = first; i < last; ++i) {
-        const Index v = order[i];
-        field.principal[v] = principal_curvature(ball.tensor_at(v), vertex_normals[v]);
-      }
-      const std::size_t finished = done.fetch_add(last - first) + (last - first);
-      if (progress && omp_get_thread_num() == 0 && !progress(double(finished) / double(nv)))
-        cancelled = true;
+  const Array<Index>& order = spatial_order(mesh.positions, visit_order, own_order);
+  std::vector<std::unique_ptr<BallWalker>> walkers(static_cast<std::size_t>(omp_get_max_threads()));
+  for_chunks(nv, progress, [&](std::size_t, std::size_t first, std::size_t last) {
+    std::unique_ptr<BallWalker>& walker = walkers[std::size_t(omp_get_thread_num())];
+    if (!walker)
+      walker = std::make_unique<BallWalker>(mesh.positions, topology, float(field.radius),
+                                            options.estimator);
+    for (std::size_t i = first; i < last; ++i) {
+      const Index v = order[i];
+      TensorSums sums;
+      const Index seed[1] = {v};
+      walker->walk(mesh.positions[v], seed,
+                   [&](Index e, float share) { sums.add(edges[e], share); });
+      field.principal[v] = principal_curvature(sums.tensor(), vertex_normals[v]);
     }
-  }
-  if (cancelled) throw Cancelled();
-  if (progress) progress(1.0);
+  });
   return field;
+}
+
+CurvatureStencil build_curvature_stencil(const Array<glm::vec3>& positions,
+                                         const MeshTopology& topology,
+                                         const CurvatureOptions& options, double mean_edge_length,
+                                         const Array<Index>* visit_order) {
+  CurvatureStencil stencil;
+  stencil.options = options;
+  stencil.radius = resolve_curvature_radius(options, mean_edge_length);
+  const std::size_t nv = positions.size();
+  Array<Index> own_order;
+  stencil.order = spatial_order(positions, visit_order, own_order);
+  // Each chunk of the order records its balls on its own; the chunks are joined in order.
+  constexpr std::size_t kChunk = 2048;
+  std::vector<std::vector<CurvatureStencil::Entry>> chunk_entries((nv + kChunk - 1) / kChunk);
+  std::vector<std::vector<Index>> chunk_counts(chunk_entries.size());
+  std::vector<std::unique_ptr<BallWalker>> walkers(static_cast<std::size_t>(omp_get_max_threads()));
+  for_chunks(nv, {}, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+    std::unique_ptr<BallWalker>& walker = walkers[std::size_t(omp_get_thread_num())];
+    if (!walker)
+      walker = std::make_unique<BallWalker>(positions, topology, float(stencil.radius),
+                                            options.estimator);
+    std::vector<CurvatureStencil::Entry>& entries = chunk_entries[chunk];
+    std::vector<Index>& counts = chunk_counts[chunk];
+    for (std::size_t i = first; i < last; ++i) {
+      const std::size_t before = entries.size();
+      const Index seed[1] = {stencil.order[i]};
+      walker->walk(positions[seed[0]], seed, [&](Index e, float share) {
+        entries.push_back({e, share});
+      });
+      counts.push_back(Index(entries.size() - before));
+    }
+  });
+  stencil.offsets.reserve(nv + 1);
+  stencil.offsets.push_back(0);
+  std::size_t total = 0;
+  for (const auto& e : chunk_entries)
+    total += e.size();
+  stencil.entries.reserve(total);
+  for (std::size_t c = 0; c < chunk_entries.size(); ++c) {
+    stencil.entries.insert(stencil.entries.end(), chunk_entries[c].begin(), chunk_entries[c].end());
+    for (const Index n : chunk_counts[c])
+      stencil.offsets.push_back(stencil.offsets.back() + n);
+    std::vector<CurvatureStencil::Entry>().swap(chunk_entries[c]);
+  }
+  return stencil;
+}
+
+void evaluate_curvature(const CurvatureStencil& stencil, const TriangleMesh& mesh,
+                        const MeshTopology& topology, const Array<glm::vec3>& face_normals,
+                        const Array<glm::vec3>& vertex_normals, CurvatureField& field,
+                        const Progress& progress) {
+  const std::size_t nv = mesh.vertex_count();
+  if (stencil.order.size() != nv || stencil.offsets.size() != nv + 1)
+    throw std::invalid_argument("the curvature stencil belongs to another mesh");
+  field.options = stencil.options;
+  field.radius = stencil.radius;
+  // The calling thread's, kept from pose to pose for its pages. (Named through a reference:
+  // inside the parallel loop the thread_local's own name would mean each worker's copy.)
+  thread_local Array<EdgeTerm> kept_edges;
+  Array<EdgeTerm>& edges = kept_edges;
+  edge_terms(mesh, topology, face_normals, stencil.options.signed_angles, edges);
+  field.principal.resize(nv);
+  for_chunks(nv, progress, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      TensorSums sums;
+      for (Index k = stencil.offsets[i]; k < stencil.offsets[i + 1]; ++k) {
+        const CurvatureStencil::Entry& entry = stencil.entries[k];
+        sums.add(edges[entry.edge], entry.share);
+      }
+      const Index v = stencil.order[i];
+      field.principal[v] = principal_curvature(sums.tensor(), vertex_normals[v]);
+    }
+  });
 }
 
 PrincipalCurvature principal_curvature_at(const CurvatureField& field, const TriangleMesh& mesh,
@@ -314,16 +414,7 @@ PrincipalCurvature principal_curvature_at(const CurvatureField& field, const Tri
 }
 
 struct CurvatureProbe::Scratch {
-  struct OnTheFly {
-    const TriangleMesh* mesh;
-    const MeshTopology* topo;
-    const Array<glm::vec3>* face_normals;
-    bool signed_angles;
-    EdgeMeasure operator()(Index e) const {
-      return measure_edge(*mesh, *topo, *face_normals, e, signed_angles);
-    }
-  };
-  BallAccumulator<OnTheFly> ball;
+  BallWalker walker;
 };
 
 CurvatureProbe::CurvatureProbe(const TriangleMesh& mesh, const MeshTopology& topology,
@@ -336,19 +427,20 @@ PrincipalCurvature CurvatureProbe::at(Index face, const glm::vec3& point, const 
                                       const CurvatureOptions& options) {
   const float radius = float(options.radius);
   const CurvatureEstimator estimator = options.estimator;
-  if (!scratch_ || scratch_radius_ != radius || scratch_estimator_ != estimator
-      || scratch_signed_ != options.signed_angles) {
-    scratch_ = std::make_unique<Scratch>(Scratch{BallAccumulator<Scratch::OnTheFly>(
-        mesh_, topology_,
-        Scratch::OnTheFly{&mesh_, &topology_, &face_normals_, options.signed_angles}, radius,
-        estimator)});
+  if (!scratch_ || scratch_radius_ != radius || scratch_estimator_ != estimator) {
+    scratch_ = std::make_unique<Scratch>(
+        Scratch{BallWalker(mesh_.positions, topology_, radius, estimator)});
     scratch_radius_ = radius;
     scratch_estimator_ = estimator;
-    scratch_signed_ = options.signed_angles;
   }
   const glm::uvec3& t = mesh_.triangles[face];
   const Index seeds[3] = {t.x, t.y, t.z};
-  return principal_curvature(scratch_->ball.tensor_around(point, seeds), normal);
+  // Dihedral angles only for the edges this ball reaches, each visited once.
+  TensorSums sums;
+  scratch_->walker.walk(point, seeds, [&](Index e, float share) {
+    sums.add(edge_term(mesh_, topology_, face_normals_, e, options.signed_angles), share);
+  });
+  return principal_curvature(sums.tensor(), normal);
 }
 
 }  // namespace glint

@@ -47,24 +47,21 @@ NormalCone cone_of(Each&& each) {
 
 namespace {
 
-// Bounds of the faces [first, last) of the cluster order.
-NormalBounds bounds_of(const FaceClusters& fc, Index first, Index last,
-                       const Array<glm::vec3>& vertex_normals) {
+// Bounds of `count` faces: their unit normals, and their corners' vertex normals (three a face).
+NormalBounds bounds_of(const glm::vec3* face_normals, const glm::vec3* corner_normals,
+                       std::size_t count) {
   NormalBounds b;
   b.face_normals = cone_of([&](auto&& visit) {
-    for (Index i = first; i < last; ++i)
-      visit(fc.face_normals[i]);
+    for (std::size_t i = 0; i < count; ++i)
+      visit(face_normals[i]);
   });
   b.vertex_normals = cone_of([&](auto&& visit) {
-    for (Index i = first; i < last; ++i)
-      for (int k = 0; k < 3; ++k)
-        visit(vertex_normals[fc.triangles[i][k]]);
+    for (std::size_t i = 0; i < 3 * count; ++i)
+      visit(corner_normals[i]);
   });
-  for (Index i = first; i < last; ++i) {
-    const glm::uvec3& t = fc.triangles[i];
-    b.spread_tolerance = std::max(
-        b.spread_tolerance,
-        normal_spread_tolerance(vertex_normals[t.x], vertex_normals[t.y], vertex_normals[t.z]));
+  for (std::size_t i = 0; i < count; ++i) {
+    const glm::vec3* n = corner_normals + 3 * i;
+    b.spread_tolerance = std::max(b.spread_tolerance, normal_spread_tolerance(n[0], n[1], n[2]));
   }
   const double cos_n = b.vertex_normals.cos_half;
   if (cos_n > 0.0) {
@@ -85,37 +82,39 @@ NormalBounds bounds_of(const FaceClusters& fc, Index first, Index last,
 void update_cluster_bounds(FaceClusters& fc, const TriangleMesh& mesh,
                            const Array<glm::vec3>& face_normals,
                            const Array<glm::vec3>& vertex_normals) {
-  const auto nf = static_cast<std::ptrdiff_t>(fc.faces.size());
   fc.face_normals.resize(fc.faces.size());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < nf; ++i)
-    fc.face_normals[i] = face_normals[fc.faces[i]];
-
-  const auto ng = static_cast<std::ptrdiff_t>(fc.groups.size());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t g = 0; g < ng; ++g) {
-    const Index first = static_cast<Index>(std::size_t(g) * kFacesPerGroup);
-    const Index last =
-        static_cast<Index>(std::min(fc.faces.size(), std::size_t(g + 1) * kFacesPerGroup));
-    fc.groups[g] = bounds_of(fc, first, last, vertex_normals);
-  }
-
+  // Cluster by cluster, its faces' corners are gathered once (the vertex normals and positions
+  // lie scattered in memory); the cluster's bounds and its groups' are read from the copy.
   const auto nc = static_cast<std::ptrdiff_t>(fc.clusters.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t c = 0; c < nc; ++c) {
     FaceCluster& cluster = fc.clusters[c];
-    cluster.bounds = bounds_of(fc, cluster.first, cluster.last, vertex_normals);
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (Index i = cluster.first; i < cluster.last; ++i)
+    glm::vec3 normals[3 * kFacesPerCluster], corners[3 * kFacesPerCluster];
+    const std::size_t count = cluster.last - cluster.first;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Index at = cluster.first + Index(i);
+      fc.face_normals[at] = face_normals[fc.faces[at]];
       for (int k = 0; k < 3; ++k) {
-        lo = glm::min(lo, mesh.positions[fc.triangles[i][k]]);
-        hi = glm::max(hi, mesh.positions[fc.triangles[i][k]]);
+        normals[3 * i + k] = vertex_normals[fc.triangles[at][k]];
+        corners[3 * i + k] = mesh.positions[fc.triangles[at][k]];
       }
+    }
+    const glm::vec3* cluster_normals = &fc.face_normals[cluster.first];
+    cluster.bounds = bounds_of(cluster_normals, normals, count);
+    for (std::size_t g = 0; g < count; g += kFacesPerGroup) {
+      const std::size_t n = std::min(kFacesPerGroup, count - g);
+      fc.groups[(cluster.first + g) / kFacesPerGroup] =
+          bounds_of(cluster_normals + g, normals + 3 * g, n);
+    }
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (std::size_t i = 0; i < 3 * count; ++i) {
+      lo = glm::min(lo, corners[i]);
+      hi = glm::max(hi, corners[i]);
+    }
     cluster.centre = 0.5f * (lo + hi);
     float radius = 0.f;
-    for (Index i = cluster.first; i < cluster.last; ++i)
-      for (int k = 0; k < 3; ++k)
-        radius = std::max(radius, glm::length(mesh.positions[fc.triangles[i][k]] - cluster.centre));
+    for (std::size_t i = 0; i < 3 * count; ++i)
+      radius = std::max(radius, glm::length(corners[i] - cluster.centre));
     cluster.radius = radius * (1.f + 1e-5f);
   }
 }

@@ -26,14 +26,21 @@ double Surface::mean_edge_length() const {
 
 const Array<glm::vec3>& Surface::face_normals() const {
   std::lock_guard lock(mutex_);
-  if (!face_normals_) compute_face_normals(mesh_, face_normals_.emplace());
+  if (!face_normals_ || face_normals_stale_) {
+    // A new pose refills the same storage: fresh pages cost more than the normals.
+    compute_face_normals(mesh_, face_normals_ ? *face_normals_ : face_normals_.emplace());
+    face_normals_stale_ = false;
+  }
   return *face_normals_;
 }
 
 const Array<glm::vec3>& Surface::vertex_normals() const {
   std::lock_guard lock(mutex_);
-  if (!vertex_normals_)
-    compute_vertex_normals(mesh_, topology(), face_normals(), vertex_normals_.emplace());
+  if (!vertex_normals_ || vertex_normals_stale_) {
+    compute_vertex_normals(mesh_, topology(), face_normals(),
+                           vertex_normals_ ? *vertex_normals_ : vertex_normals_.emplace());
+    vertex_normals_stale_ = false;
+  }
   return *vertex_normals_;
 }
 
@@ -42,6 +49,21 @@ const CurvatureField& Surface::curvature(const CurvatureOptions& options,
   std::lock_guard lock(mutex_);
   for (const CurvatureField& field : curvature_)
     if (field.options == options) return field;
+  if (rest_positions_) {
+    PoseCurvature* pose = nullptr;
+    for (PoseCurvature& p : pose_curvature_)
+      if (p.stencil.options == options) pose = &p;
+    if (!pose)
+      pose = &pose_curvature_.emplace_back(
+          PoseCurvature{build_curvature_stencil(*rest_positions_, topology(), options,
+                                                rest_mean_edge_length_, &vertex_order()),
+                        {}});
+    // The previous pose's field gives its storage to this one.
+    evaluate_curvature(pose->stencil, mesh_, topology(), face_normals(), vertex_normals(),
+                       pose->spare, progress);
+    curvature_.push_back(std::move(pose->spare));
+    return curvature_.back();
+  }
   curvature_.push_back(compute_curvature(mesh_, topology(), face_normals(), vertex_normals(),
                                          options, mean_edge_length(), progress, &vertex_order()));
   return curvature_.back();
@@ -59,16 +81,48 @@ const Array<Index>& Surface::vertex_order() const {
   return *vertex_order_;
 }
 
-void Surface::set_positions(Array<glm::vec3> positions) {
+void Surface::set_positions(Array<glm::vec3>&& positions, std::uint64_t tag) {
   if (positions.size() != mesh_.positions.size())
     throw std::invalid_argument("a pose must keep the vertex count");
   std::lock_guard lock(mutex_);
+  start_pose(std::move(positions), tag);
+}
+
+void Surface::set_positions(const Array<glm::vec3>& positions, std::uint64_t tag) {
+  if (positions.size() != mesh_.positions.size())
+    throw std::invalid_argument("a pose must keep the vertex count");
+  std::lock_guard lock(mutex_);
+  Array<glm::vec3> storage;
+  if (rest_positions_) storage = std::move(mesh_.positions);  // the pose before gives its pages
+  storage.assign(positions.begin(), positions.end());
+  start_pose(std::move(storage), tag);
+}
+
+void Surface::start_pose(Array<glm::vec3>&& positions, std::uint64_t tag) {
+  if (!rest_positions_) {
+    vertex_order();  // of the rest pose
+    rest_mean_edge_length_ = mean_edge_length();
+    rest_positions_ = std::move(mesh_.positions);
+  }
   mesh_.positions = std::move(positions);
+  ++pose_id_;
+  pose_tag_ = tag;
   mean_edge_length_.reset();
-  face_normals_.reset();
-  vertex_normals_.reset();
+  face_normals_stale_ = vertex_normals_stale_ = true;
+  // Each pose's field is evaluated into the storage of the previous pose's.
+  for (CurvatureField& field : curvature_)
+    for (PoseCurvature& p : pose_curvature_)
+      if (p.stencil.options == field.options) p.spare = std::move(field);
   curvature_.clear();
   if (clusters_) update_cluster_bounds(*clusters_, mesh_, face_normals(), vertex_normals());
+}
+
+const Array<glm::vec3>& Surface::rest_positions() const {
+  return rest_positions_ ? *rest_positions_ : mesh_.positions;
+}
+
+bool Surface::posed() const {
+  return rest_positions_.has_value();
 }
 
 }  // namespace glint

@@ -15,6 +15,8 @@ struct BoundingBox {
 };
 
 BoundingBox bounding_box(const TriangleMesh& mesh);  // of the vertices that faces use
+// The same for the mesh's triangles with its vertices at `positions` (another pose).
+BoundingBox bounding_box(const TriangleMesh& mesh, const Array<glm::vec3>& positions);
 double mean_edge_length(const TriangleMesh& mesh, const MeshTopology& topology);
 
 }  // namespace glint

@@ -73,6 +73,37 @@ CurvatureField compute_curvature(const TriangleMesh& mesh, const MeshTopology& t
                                  const Progress& progress = {},
                                  const Array<Index>* visit_order = nullptr);
 
+// The balls of compute_curvature() found once, on one pose (a character's rest pose): each
+// vertex's edges and the share of each that eq. 11 (or 12) weighs it by. Any later pose of the
+// same mesh is evaluated on the same edges with the same shares, now of the edges' new lengths:
+// a neighbourhood defined on the surface, which bending leaves alone (a bent arm's ball never
+// reaches across the armpit); per pose only lengths, dihedral angles and areas change. On the
+// pose it was built on it gives compute_curvature()'s field to the last bit.
+struct CurvatureStencil {
+  struct Entry {
+    Index edge = 0;
+    float share = 0;  // |e ∩ B| / |e| (or the smooth weight's mean along e) on the first pose
+  };
+  CurvatureOptions options;
+  double radius = 0.0;   // resolved on the first pose
+  Array<Index> order;    // the vertices in the order their balls are stored
+  Array<Index> offsets;  // ball of order[i]: entries[offsets[i] .. offsets[i + 1])
+  Array<Entry> entries;
+};
+
+CurvatureStencil build_curvature_stencil(const Array<glm::vec3>& positions,
+                                         const MeshTopology& topology,
+                                         const CurvatureOptions& options, double mean_edge_length,
+                                         const Array<Index>* visit_order = nullptr);
+
+// The field of a pose (`mesh` with the stencil's vertices in new places), written into `field`
+// (its storage reused: a pose of a million-triangle mesh spends more on fresh pages than on
+// sums).
+void evaluate_curvature(const CurvatureStencil& stencil, const TriangleMesh& mesh,
+                        const MeshTopology& topology, const Array<glm::vec3>& face_normals,
+                        const Array<glm::vec3>& vertex_normals, CurvatureField& field,
+                        const Progress& progress = {});
+
 // The tensor evaluated directly in a ball around any surface point (options.radius > 0), for
 // curvature at a scale coarser than the per-vertex field, e.g. at a highlight's size. Dihedral
 // angles are computed for the edges the ball reaches only; the per-vertex scratch is kept
@@ -97,7 +128,6 @@ class CurvatureProbe {
   std::unique_ptr<Scratch> scratch_;
   float scratch_radius_ = 0.f;
   CurvatureEstimator scratch_estimator_ = CurvatureEstimator::SmoothBall;
-  bool scratch_signed_ = false;
 };
 
 // Curvature at a point of face `face` with barycentric (alpha, beta) relative to its first corner:

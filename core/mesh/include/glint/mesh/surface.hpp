@@ -2,6 +2,8 @@
 // A mesh together with everything derived from it, computed on first request and cached
 // (geometry-central's require…() idea): topology once per mesh; normals, curvature and the face
 // clusters' bounds once per pose. set_positions() starts a new pose and drops the pose caches.
+// The first pose is the rest pose: on later poses curvature is evaluated on the neighbourhoods
+// found on it (CurvatureStencil), with the rest pose's ball radius.
 //
 // The constructor orients the mesh first (orientation.hpp: faces agree with their neighbours,
 // closed parts face outward); orientation() says what it turned.
@@ -9,6 +11,7 @@
 // Const accessors may be called from several threads; the first caller computes under a lock.
 // References stay valid until the next set_positions().
 
+#include <cstdint>
 #include <list>
 #include <memory>
 #include <mutex>
@@ -42,9 +45,23 @@ class Surface {
   const Array<Index>& vertex_order() const;
 
   // A new pose: same vertex count and triangles, new positions.
-  void set_positions(Array<glm::vec3> positions);
+  // `tag` names the pose for whoever shares the surface (0: the rest pose; the default: a pose
+  // nobody can name), so that two users of one surface need not pose it twice.
+  static constexpr std::uint64_t kUnnamedPose = ~std::uint64_t{0};
+  void set_positions(Array<glm::vec3>&& positions, std::uint64_t tag = kUnnamedPose);
+  // Copied into the last pose's storage.
+  void set_positions(const Array<glm::vec3>& positions, std::uint64_t tag = kUnnamedPose);
+  std::uint64_t pose_tag() const { return pose_tag_; }
+  // Whether set_positions() moved the mesh from its rest pose (the positions it was made with).
+  bool posed() const;
+  // The positions the surface was made with.
+  const Array<glm::vec3>& rest_positions() const;
+  // Counts set_positions() calls: what was derived from an earlier pose is stale once it changes.
+  std::uint64_t pose_id() const { return pose_id_; }
 
  private:
+  void start_pose(Array<glm::vec3>&& positions, std::uint64_t tag);  // under the lock
+
   TriangleMesh mesh_;
   mutable std::recursive_mutex mutex_;
   mutable std::optional<MeshTopology> topology_;
@@ -55,6 +72,18 @@ class Surface {
   mutable std::list<CurvatureField> curvature_;  // one per options used in this pose
   mutable std::optional<FaceClusters> clusters_;
   mutable std::optional<Array<Index>> vertex_order_;
+  // Kept from the first set_positions(): the rest pose and the balls found on it.
+  std::optional<Array<glm::vec3>> rest_positions_;
+  double rest_mean_edge_length_ = 0;
+  std::uint64_t pose_id_ = 0;
+  std::uint64_t pose_tag_ = 0;
+  struct PoseCurvature {
+    CurvatureStencil stencil;
+    CurvatureField spare;  // the last pose's field, whose storage the next one reuses
+  };
+  mutable std::list<PoseCurvature> pose_curvature_;  // one per options used since
+  // After a new pose the normals are recomputed into the storage they had.
+  mutable bool face_normals_stale_ = false, vertex_normals_stale_ = false;
 };
 
 }  // namespace glint

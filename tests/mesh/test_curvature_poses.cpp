@@ -1,0 +1,175 @@
+// Curvature of a mesh's later poses, evaluated on the neighbourhoods found on its rest pose
+// (CurvatureStencil). Truths: on the pose it was found on, the stencil is compute_curvature() to
+// the last bit; a rigid motion changes nothing but the directions; a uniform scale divides the
+// curvatures by the scale; a flat sheet bent without stretching into a half cylinder of radius R
+// has curvature 1/R across and 0 along its axis, as a cylinder made so from the start.
+
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "glint/mesh/bounds.hpp"
+#include "glint/mesh/normals.hpp"
+#include "glint/mesh/surface.hpp"
+
+#include "shapes.hpp"
+
+namespace glint {
+namespace {
+
+// A flat nx × ny grid of L × W in the z = 0 plane, each cell cut along alternating diagonals.
+TriangleMesh make_sheet(double L, double W, int nx, int ny) {
+  TriangleMesh m;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i)
+      m.positions.emplace_back(float(L * i / nx), float(W * j / ny), 0.f);
+  auto at = [&](int i, int j) { return Index(j * (nx + 1) + i); };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Index a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      if ((i + j) % 2 == 0) {
+        m.triangles.emplace_back(a, b, c);
+        m.triangles.emplace_back(a, c, d);
+      } else {
+        m.triangles.emplace_back(a, b, d);
+        m.triangles.emplace_back(b, c, d);
+      }
+    }
+  return m;
+}
+
+// The sheet rolled about the line x = 0, z = R without stretching: x is arc length.
+Array<glm::vec3> rolled(const Array<glm::vec3>& sheet, double R) {
+  Array<glm::vec3> out(sheet.size());
+  for (std::size_t v = 0; v < sheet.size(); ++v) {
+    const double a = sheet[v].x / R;
+    out[v] = glm::vec3(float(R * std::sin(a)), sheet[v].y, float(R - R * std::cos(a)));
+  }
+  return out;
+}
+
+CurvatureField fresh_curvature(const TriangleMesh& mesh, const CurvatureOptions& options) {
+  const MeshTopology topology = build_topology(mesh);
+  Array<glm::vec3> face_normals, vertex_normals;
+  compute_face_normals(mesh, face_normals);
+  compute_vertex_normals(mesh, topology, face_normals, vertex_normals);
+  return compute_curvature(mesh, topology, face_normals, vertex_normals, options,
+                           mean_edge_length(mesh, topology));
+}
+
+TEST(CurvaturePoses, TheStencilOnItsOwnPoseIsTheBallToTheLastBit) {
+  for (const CurvatureEstimator estimator :
+       {CurvatureEstimator::SmoothBall, CurvatureEstimator::ClippedEdges,
+        CurvatureEstimator::WholeEdges}) {
+    const TriangleMesh mesh = test::make_ellipsoid(4, 1.0, 0.6, 0.3);
+    const MeshTopology topology = build_topology(mesh);
+    Array<glm::vec3> fn, vn;
+    compute_face_normals(mesh, fn);
+    compute_vertex_normals(mesh, topology, fn, vn);
+    CurvatureOptions options;
+    options.estimator = estimator;
+    const double h = mean_edge_length(mesh, topology);
+    const CurvatureField ball = compute_curvature(mesh, topology, fn, vn, options, h);
+    const CurvatureStencil stencil = build_curvature_stencil(mesh.positions, topology, options, h);
+    CurvatureField field;
+    evaluate_curvature(stencil, mesh, topology, fn, vn, field);
+    EXPECT_EQ(field.radius, ball.radius);
+    ASSERT_EQ(field.principal.size(), ball.principal.size());
+    for (std::size_t v = 0; v < ball.principal.size(); ++v) {
+      ASSERT_EQ(field.principal[v].kmin, ball.principal[v].kmin) << v;
+      ASSERT_EQ(field.principal[v].kmax, ball.principal[v].kmax) << v;
+      ASSERT_EQ(field.principal[v].emin, ball.principal[v].emin) << v;
+    }
+  }
+}
+
+TEST(CurvaturePoses, ARigidMotionTurnsTheDirectionsAndKeepsTheCurvatures) {
+  Surface s(test::make_ellipsoid(4, 1.0, 0.6, 0.3));
+  const CurvatureField rest = s.curvature({});  // a copy: the next pose replaces the field
+  const glm::mat4 motion = glm::rotate(glm::translate(glm::mat4(1.f), glm::vec3(3.f, -2.f, 1.f)),
+                                       0.7f, glm::normalize(glm::vec3(1.f, 2.f, 0.5f)));
+  Array<glm::vec3> moved(s.mesh().positions.size());
+  for (std::size_t v = 0; v < moved.size(); ++v)
+    moved[v] = glm::vec3(motion * glm::vec4(s.mesh().positions[v], 1.f));
+  s.set_positions(moved);
+  ASSERT_TRUE(s.posed());
+  const CurvatureField& posed = s.curvature({});
+  EXPECT_EQ(posed.radius, rest.radius);
+  const glm::mat3 turn(motion);
+  for (std::size_t v = 0; v < moved.size(); ++v) {
+    const PrincipalCurvature& a = rest.principal[v];
+    const PrincipalCurvature& b = posed.principal[v];
+    // Float rounding of positions near 4 units and of normals: relative 1e-4 of the largest
+    // curvature (the ellipsoid's 1/0.3²·… ≈ 11).
+    ASSERT_NEAR(b.kmax, a.kmax, 2e-3f) << v;
+    ASSERT_NEAR(b.kmin, a.kmin, 2e-3f) << v;
+    if (a.kmax - a.kmin > 0.05f * a.kmax) {  // directions are meaningless near umbilics
+      ASSERT_GT(std::abs(glm::dot(b.emin, turn * a.emin)), 0.999f) << v;
+    }
+  }
+}
+
+TEST(CurvaturePoses, AUniformScaleDividesTheCurvatures) {
+  Surface s(test::make_icosphere(4, 1.0));
+  const CurvatureField rest = s.curvature({});
+  Array<glm::vec3> scaled = s.mesh().positions;
+  for (glm::vec3& p : scaled) {
+    p *= 3.f;
+  }
+  s.set_positions(scaled);
+  const CurvatureField& posed = s.curvature({});
+  for (std::size_t v = 0; v < scaled.size(); ++v) {
+    // The same edges with the same shares, every length ×3: the tensor's β·|e|/|B| ÷ 3.
+    ASSERT_NEAR(posed.principal[v].kmax, rest.principal[v].kmax / 3.f, 1e-5f) << v;
+    ASSERT_NEAR(posed.principal[v].kmin, rest.principal[v].kmin / 3.f, 1e-5f) << v;
+  }
+}
+
+TEST(CurvaturePoses, AFlatSheetRolledIntoAHalfCylinderHasItsCurvature) {
+  const double R = 0.5, L = std::numbers::pi * R, W = 2.0;
+  Surface s(make_sheet(L, W, 48, 80));  // edges about 0.03, as the cylinder test's mesh
+  CurvatureOptions o;
+  o.radius = 0.12;
+  for (const PrincipalCurvature& p : s.curvature(o).principal) {
+    ASSERT_NEAR(p.kmax, 0.f, 1e-6f);
+  }
+  const Array<glm::vec3> sheet = s.mesh().positions;
+  s.set_positions(rolled(sheet, R));
+  const CurvatureField& posed = s.curvature(o);
+  const CurvatureField fresh = fresh_curvature(s.mesh(), o);
+  int checked = 0;
+  for (std::size_t v = 0; v < sheet.size(); ++v) {
+    const glm::vec3 p = sheet[v];
+    // Away from the sheet's rim by more than a ball.
+    if (p.x < 0.2f || p.x > float(L) - 0.2f || p.y < 0.2f || p.y > float(W) - 0.2f) continue;
+    ++checked;
+    const PrincipalCurvature& pc = posed.principal[v];
+    // The cylinder test's tolerances: its mesh and ball are the same size.
+    EXPECT_NEAR(pc.kmax, 1 / R, 0.04 / R) << v;
+    EXPECT_NEAR(pc.kmin, 0.0, 0.03 / R) << v;
+    EXPECT_GT(std::abs(pc.emin.y), 0.999f) << "e_min must run along the axis";
+    // Rolling keeps every edge's length to within (h/R)²/24 ≈ 1e-4: the rest pose's balls are
+    // the rolled mesh's own, up to the vertices on their rims.
+    EXPECT_NEAR(pc.kmax, fresh.principal[v].kmax, 0.02 / R) << v;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(CurvaturePoses, TheRestPoseComesBackExactly) {
+  Surface s(test::make_torus(1.0, 0.3, 64, 24));
+  const CurvatureField rest = s.curvature({});
+  const Array<glm::vec3> positions = s.mesh().positions;
+  s.set_positions(rolled(positions, 2.0));
+  s.set_positions(positions);
+  const CurvatureField& back = s.curvature({});
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    ASSERT_EQ(back.principal[v].kmax, rest.principal[v].kmax) << v;
+    ASSERT_EQ(back.principal[v].kmin, rest.principal[v].kmin) << v;
+  }
+}
+
+}  // namespace
+}  // namespace glint
