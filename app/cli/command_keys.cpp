@@ -154,14 +154,14 @@ int run_export(const Tokens& tokens, std::ostream& out) {
   const HighlightDocument& document = shot.document();
   const FrameRange range = shot.range;
   ShotTextures textures(shot.sidecar);
-  ShotSolver solver(*shot.model->surface, *shot.model->curvature);
+  const std::unique_ptr<ShotSolver> solver = make_shot_solver(shot);
 
   Json frames = Json::array();
   std::ostringstream csv;
   csv << kCsvHeader << '\n';
   for (int f = range.first; f <= range.last; ++f) {
     const HighlightDocument at = document_at_frame(document, f);
-    const std::vector<TrackedLayer>& tracked = solver.solve(document, f).layers;
+    const std::vector<TrackedLayer>& tracked = solver->solve(document, f).layers;
     bool any_solo = false;
     for (const HighlightLayer& l : at.layers)
       any_solo = any_solo || (l.solo && l.visible);
@@ -217,7 +217,7 @@ int run_stability(const Tokens& tokens, std::ostream& out) {
   const Arguments args(tokens, {{"--json"}, {"--frames"}, 1, 1}, "keys stability");
   const Shot shot = open_shot(args.positional()[0], args.value("--frames"));
   const HighlightDocument& document = shot.document();
-  ShotSolver solver(*shot.model->surface, *shot.model->curvature);
+  const std::unique_ptr<ShotSolver> solver = make_shot_solver(shot);
   struct Worst {
     int found = 0;
     double degrees = 0, sizes = 0;
@@ -227,7 +227,7 @@ int run_stability(const Tokens& tokens, std::ostream& out) {
   };
   std::vector<Worst> worst(document.layers.size());
   for (int f = shot.range.first; f <= shot.range.last; ++f) {
-    const std::vector<TrackedLayer>& layers = solver.solve(document, f).layers;
+    const std::vector<TrackedLayer>& layers = solver->solve(document, f).layers;
     for (std::size_t i = 0; i < layers.size(); ++i) {
       if (document.layers[i].method != HighlightMethod::ProjectedTexture) continue;
       Worst& w = worst[i];

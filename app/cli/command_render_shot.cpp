@@ -114,10 +114,10 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
     if (first_mask.has_parent_path()) std::filesystem::create_directories(first_mask.parent_path());
   }
 
-  const Surface& surface = *shot.model->surface;
+  Surface& surface = *shot.model->surface;
   OffscreenWindow window(width, height, "glint render --sidecar ...");
   ToonRenderer scene;
-  scene.set_surface(surface, *shot.model->curvature);
+  scene.set_surface(surface, *shot.model->curvature);  // the rest pose, before any frame moves it
   scene.set_ramp(builtin_ramp(builtin_name(document.ramp).value_or(document.ramp)));
   scene.set_base_color(document.base_color);
   scene.set_background({0.94f, 0.93f, 0.90f});
@@ -125,7 +125,10 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
   style.width = float(std::max(1, height / 360)) * 1.5f;
   scene.set_silhouettes(style);
   window.add_renderer(scene.renderer());
-  ShotScene shot_scene(surface, *shot.model->curvature);
+  // A character's frames are solved and drawn on their poses.
+  const std::unique_ptr<ShotScene> shot_scene =
+      has_clips(shot) ? std::make_unique<ShotScene>(surface, shot.model->scene)
+                      : std::make_unique<ShotScene>(surface, *shot.model->curvature);
   const TextureLookup lookup = [&](const std::string& id) {
     return TextureRef{&textures.get(id), 0};
   };
@@ -136,7 +139,8 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
   const auto show = [&](int f) {
     at = document_at_frame(document, f);
     const ShotScene::Frame& frame =
-        shot_scene.prepare(document, at, f, at.camera, viewer_of(at.camera), lookup);
+        shot_scene->prepare(document, at, f, at.camera, viewer_of(at.camera), lookup);
+    scene.update_pose(surface.curvature(CurvatureOptions{}));
     scene.set_light(at.light);
     apply_camera_state(scene.camera(), at.camera);
     scene.set_layers(frame.layers.layers);

@@ -47,6 +47,15 @@ Shot open_shot(const std::filesystem::path& sidecar, const std::optional<std::st
   return shot;
 }
 
+bool has_clips(const Shot& shot) {
+  return !shot.model->scene.clips.empty() && !shot.model->scene.rig.nodes.empty();
+}
+
+std::unique_ptr<ShotSolver> make_shot_solver(const Shot& shot) {
+  if (has_clips(shot)) return std::make_unique<ShotSolver>(*shot.model->surface, shot.model->scene);
+  return std::make_unique<ShotSolver>(*shot.model->surface, *shot.model->curvature);
+}
+
 ShotTextures::ShotTextures(const std::filesystem::path& sidecar)
     : folder_(std::filesystem::absolute(sidecar).parent_path()) {}
 

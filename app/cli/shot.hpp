@@ -11,6 +11,7 @@
 
 #include "glint/io/open_model.hpp"
 #include "glint/render/image.hpp"
+#include "glint/shot/shot_solver.hpp"
 
 namespace glint::cli {
 
@@ -33,6 +34,11 @@ struct Shot {
 // Throws UsageError for a file that is not a sidecar, InputError for one that cannot be used.
 Shot open_shot(const std::filesystem::path& sidecar, const std::optional<std::string>& frames,
                const std::string& frames_option = "--frames");
+
+// Whether the shot's model is a character with clips (frames are solved and drawn on poses).
+bool has_clips(const Shot& shot);
+// The shot's solver: a character's, which poses the model's surface, or a still model's.
+std::unique_ptr<ShotSolver> make_shot_solver(const Shot& shot);
 
 // builtin:NAME or a PNG relative to the sidecar's folder, read on first use.
 class ShotTextures {

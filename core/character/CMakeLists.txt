@@ -6,6 +6,7 @@ find_package(OpenMP REQUIRED)
 
 glint_core_room(character
   SOURCES
+    src/clip_poses.cpp
     src/rig.cpp
     src/scene_contents.cpp
   LINKS PUBLIC glint::mesh glint::animation PRIVATE OpenMP::OpenMP_CXX)

@@ -308,7 +308,7 @@ struct KeyedSphereShot {
     diagonal = glint::bounding_box(mesh).diagonal();
     glint::HighlightDocument d;
     d.model_file = "sphere.off";
-    d.timeline = {1, 11, 24, 1};
+    d.timeline = {1, 11, 24, 1, {}};
     d.camera.position = glm::vec3(centre + glm::dvec3(0, 0, 10));
     d.camera.focal_point = glm::vec3(centre);
     d.camera.parallel_scale = 3;

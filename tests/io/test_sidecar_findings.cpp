@@ -188,7 +188,7 @@ TEST(SidecarSchema, WrittenFilesValidateAndRefusedOnesDoNot) {
   // Keys on every kind of channel.
   documents.push_back(documents[1]);
   HighlightDocument& keyed = documents.back();
-  keyed.timeline = {10, 80, 25, 40};
+  keyed.timeline = {10, 80, 25, 40, {}};
   keyed.light_keys = {{10, {1e4, -5e3, 2e3}}, {80, {0, 10, 0}, Interpolation::Linear}};
   Orbit orbit;
   orbit.position = {0, 0, 5};

@@ -19,7 +19,7 @@ using Json = nlohmann::ordered_json;
 HighlightDocument keyed() {
   HighlightDocument d;
   d.model_file = "bear.off";
-  d.timeline = {1, 48, 30, 12};
+  d.timeline = {1, 48, 30, 12, {}};
   d.light_keys = {{1, {0.4, 0.6, 1}, Interpolation::Smooth}, {48, {-0.4, 0.6, 1}}};
   Orbit o;
   o.position = {0, 0, 3};

@@ -26,7 +26,7 @@ constexpr double kPi = std::numbers::pi;
 // A light in the plane y = 0.3 turning about y by 1° per frame, seen along +z.
 HighlightDocument sweep(const glm::vec3& centre, double extent, int frames, double start_degrees) {
   HighlightDocument d;
-  d.timeline = {1, frames, 24, 1};
+  d.timeline = {1, frames, 24, 1, {}};
   d.camera.position = centre + glm::vec3(0, 0, float(4 * extent));
   d.camera.focal_point = centre;
   d.camera.parallel_scale = extent;

@@ -33,7 +33,8 @@ void append(std::string& bytes, const T& value) {
 }  // namespace
 
 std::string gltf_scene(const std::vector<GltfMesh>& meshes, const std::vector<GltfNode>& nodes,
-                       const std::vector<int>& roots) {
+                       const std::vector<int>& roots,
+                       const std::vector<GltfAnimation>& animations) {
   using nlohmann::json;
   json j;
   j["asset"] = {{"version", "2.0"}};
@@ -94,6 +95,44 @@ std::string gltf_scene(const std::vector<GltfMesh>& meshes, const std::vector<Gl
     out_nodes.push_back(node);
   }
   j["nodes"] = out_nodes;
+  // One buffer per track: its times (float SCALAR), then its values (float VEC3).
+  json out_animations = json::array();
+  for (const GltfAnimation& a : animations) {
+    json samplers = json::array(), channels = json::array();
+    for (const GltfTranslationTrack& t : a.tracks) {
+      std::string bytes;
+      for (const double time : t.times)
+        append(bytes, float(time));
+      const std::size_t time_bytes = bytes.size();
+      for (const auto& v : t.values)
+        append(bytes, float(v[0])), append(bytes, float(v[1])), append(bytes, float(v[2]));
+      const std::size_t buffer = j["buffers"].size(), view = j["bufferViews"].size(),
+                        accessor = j["accessors"].size();
+      j["buffers"].push_back({{"byteLength", bytes.size()},
+                              {"uri", "data:application/octet-stream;base64," + base64(bytes)}});
+      j["bufferViews"].push_back(
+          {{"buffer", buffer}, {"byteOffset", 0}, {"byteLength", time_bytes}});
+      j["bufferViews"].push_back({{"buffer", buffer},
+                                  {"byteOffset", time_bytes},
+                                  {"byteLength", bytes.size() - time_bytes}});
+      j["accessors"].push_back({{"bufferView", view},
+                                {"componentType", 5126},
+                                {"count", t.times.size()},
+                                {"type", "SCALAR"},
+                                {"min", {float(t.times.front())}},
+                                {"max", {float(t.times.back())}}});
+      j["accessors"].push_back({{"bufferView", view + 1},
+                                {"componentType", 5126},
+                                {"count", t.values.size()},
+                                {"type", "VEC3"}});
+      channels.push_back(
+          {{"sampler", samplers.size()}, {"target", {{"node", t.node}, {"path", "translation"}}}});
+      samplers.push_back(
+          {{"input", accessor}, {"output", accessor + 1}, {"interpolation", "LINEAR"}});
+    }
+    out_animations.push_back({{"name", a.name}, {"samplers", samplers}, {"channels", channels}});
+  }
+  if (!animations.empty()) j["animations"] = out_animations;
   j["scenes"] = {{{"nodes", roots}}};
   j["scene"] = 0;
   return j.dump();
@@ -110,6 +149,23 @@ std::string two_sphere_character(double offset, int level) {
   nodes[1].translation = {offset, 0, 0};
   return gltf_scene({{"HeadMesh", {{sphere, "Skin"}}}, {"SwordMesh", {{sphere, "Steel"}}}}, nodes,
                     {0, 1});
+}
+
+std::string leaping_sword_character(int level) {
+  const TriangleMesh sphere = make_icosphere(level, 1.0);
+  std::vector<GltfNode> nodes(2);
+  nodes[0].name = "Head";
+  nodes[0].mesh = 0;
+  nodes[0].translation = {-1.5, 0, 0};
+  nodes[1].name = "Sword";
+  nodes[1].mesh = 1;
+  nodes[1].translation = {1.5, 0, 0};
+  GltfAnimation leap{"Leap",
+                     {{1,
+                       {0.0, 0.5, 0.5 + 1.0 / 24, 1.0},
+                       {{{1.5, 0, 0}}, {{1.5, 0, 0}}, {{-1.5, 4, 0}}, {{-1.5, 4, 0}}}}}};
+  return gltf_scene({{"HeadMesh", {{sphere, "Skin"}}}, {"SwordMesh", {{sphere, "Steel"}}}}, nodes,
+                    {0, 1}, {leap});
 }
 
 }  // namespace glint::test

@@ -30,13 +30,30 @@ struct GltfNode {
   std::vector<int> children;
 };
 
+// A node's translation keyed over time (seconds), interpolated linearly.
+struct GltfTranslationTrack {
+  int node = 0;
+  std::vector<double> times;
+  std::vector<std::array<double, 3>> values;
+};
+
+struct GltfAnimation {
+  std::string name;
+  std::vector<GltfTranslationTrack> tracks;
+};
+
 // The file's text; `roots` are the scene's top nodes.
 std::string gltf_scene(const std::vector<GltfMesh>& meshes, const std::vector<GltfNode>& nodes,
-                       const std::vector<int>& roots);
+                       const std::vector<int>& roots,
+                       const std::vector<GltfAnimation>& animations = {});
 
 // A character of two unit icospheres (subdivision `level`) at x = ∓offset: node "Head" (mesh
 // "HeadMesh", material "Skin") at x < 0 and node "Sword" (mesh "SwordMesh", material "Steel")
 // at x > 0.
 std::string two_sphere_character(double offset, int level);
+
+// The same two spheres at x = ∓1.5, with clip "Leap" (1 s): the Sword node stays at rest until
+// 0.5 s, then leaps in one tick of 1/24 s to (−1.5, 4, 0), above the Head, and stays there.
+std::string leaping_sword_character(int level);
 
 }  // namespace glint::test

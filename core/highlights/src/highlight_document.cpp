@@ -41,7 +41,7 @@ std::size_t LayerKeys::count() const {
 }
 
 bool HighlightDocument::animated() const {
-  if (!light_keys.empty() || !camera_keys.empty()) return true;
+  if (!light_keys.empty() || !camera_keys.empty() || !timeline.clip.empty()) return true;
   return std::any_of(layers.begin(), layers.end(),
                      [](const HighlightLayer& l) { return !l.keys.empty(); });
 }

@@ -15,7 +15,7 @@ HighlightSolver::HighlightSolver(const Surface& surface, const CurvatureField& c
     : surface_(surface),
       curvature_(curvature),
       builder_(surface, curvature),
-      diagonal_(bounding_box(surface.mesh()).diagonal()) {}
+      diagonal_(bounding_box(surface.mesh(), surface.rest_positions()).diagonal()) {}
 
 void HighlightSolver::reset() {
   searches_.clear();

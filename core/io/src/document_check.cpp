@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "glint/character/clip_poses.hpp"
+
 namespace glint {
 
 std::vector<DocumentWarning> check_document_fits_model(const HighlightDocument& document,
@@ -9,6 +11,19 @@ std::vector<DocumentWarning> check_document_fits_model(const HighlightDocument& 
                                                        std::size_t component_count,
                                                        const SceneContents& scene) {
   std::vector<DocumentWarning> warnings;
+  const std::string& clip = document.timeline.clip;
+  if (!clip.empty() && !find_clip(scene, clip)) {
+    std::string reason = "the model has no clip '" + clip + "'";
+    if (scene.clips.empty()) {
+      reason += " (it has no animation clips)";
+    } else {
+      reason += " (its clips:";
+      for (std::size_t c = 0; c < scene.clips.size(); ++c)
+        reason += (c > 0 ? ", '" : " '") + scene.clips[c].name + "'";
+      reason += ")";
+    }
+    warnings.push_back({"/timeline/clip", reason + "; every frame shows the rest pose"});
+  }
   for (std::size_t i = 0; i < document.layers.size(); ++i) {
     const HighlightLayer& l = document.layers[i];
     const std::string layer = "/layers/" + std::to_string(i);

@@ -463,6 +463,7 @@ std::string sidecar_to_json(const HighlightDocument& document) {
                    {"last", d.timeline.last},
                    {"fps", d.timeline.fps},
                    {"current", d.timeline.current}};
+  if (!d.timeline.clip.empty()) j["timeline"]["clip"] = d.timeline.clip;
   j["light"] = {{"type", d.light.kind == Light::Kind::Point ? "point" : "directional"},
                 {"vector", vec(d.light.vector)},
                 {"keys", keys_json(d.light_keys, [](Json& key, const glm::dvec3& v) {
@@ -613,6 +614,7 @@ HighlightDocument read_document(const Json& j, const std::string& name) {
     if (d.timeline.current < d.timeline.first || d.timeline.current > d.timeline.last)
       t["current"].fail("frame " + std::to_string(d.timeline.current)
                         + " lies outside the frame range " + frame_range(d.timeline));
+    if (t.has("clip")) d.timeline.clip = t["clip"].string();
   }
   KeyBudget budget;
   KeyContext keys{d.timeline, budget};

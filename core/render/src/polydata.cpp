@@ -1,5 +1,7 @@
 #include "polydata.hpp"
 
+#include <stdexcept>
+
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
@@ -56,6 +58,23 @@ vtkSmartPointer<vtkPolyData> make_polydata(const TriangleMesh& mesh,
   Array<glm::vec3> none(nv, glm::vec3(0.f));
   set_tangent_arrays(polydata, none);
   return polydata;
+}
+
+void set_points(vtkPolyData* polydata, const TriangleMesh& mesh, const Array<glm::vec3>& normals,
+                const glm::dvec3& origin) {
+  vtkPoints* points = polydata->GetPoints();
+  auto* normal_array = vtkFloatArray::SafeDownCast(polydata->GetPointData()->GetNormals());
+  const std::size_t nv = mesh.vertex_count();
+  if (!points || !normal_array || std::size_t(points->GetNumberOfPoints()) != nv)
+    throw std::invalid_argument("a pose must keep the polydata's vertices");
+  for (std::size_t i = 0; i < nv; ++i) {
+    const glm::dvec3 p = glm::dvec3(mesh.positions[i]) - origin;
+    points->SetPoint(vtkIdType(i), p.x, p.y, p.z);
+    normal_array->SetTypedTuple(vtkIdType(i), &normals[i].x);
+  }
+  points->Modified();
+  normal_array->Modified();
+  polydata->Modified();
 }
 
 void set_tangent_arrays(vtkPolyData* polydata, const Array<glm::vec3>& directions) {

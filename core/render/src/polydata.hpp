@@ -22,6 +22,9 @@ inline constexpr const char* kTangentArray = "glintTangent";
 vtkSmartPointer<vtkPolyData> make_polydata(const TriangleMesh& mesh,
                                            const Array<glm::vec3>& normals,
                                            const glm::dvec3& origin);
+// Moves the points and normals of a polydata made by make_polydata() to a new pose of its mesh.
+void set_points(vtkPolyData* polydata, const TriangleMesh& mesh, const Array<glm::vec3>& normals,
+                const glm::dvec3& origin);
 // Fills the tangent arrays from per-vertex directions (unit, tangent; sign used only by the
 // signed array).
 void set_tangent_arrays(vtkPolyData* polydata, const Array<glm::vec3>& directions);

@@ -7,7 +7,9 @@
 namespace glint {
 
 ShotScene::ShotScene(const Surface& surface, const CurvatureField& curvature)
-    : still_(surface, curvature), shot_(surface, curvature) {}
+    : shot_(surface, curvature) {}
+
+ShotScene::ShotScene(Surface& surface, const SceneContents& scene) : shot_(surface, scene) {}
 
 const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
                                            const HighlightDocument& shown, int frame,
@@ -19,7 +21,9 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
     HighlightDocument shot = keyed;
     if (shot.camera_keys.empty()) shot.camera = camera;
     const TrackedFrame& tracked = shot_.solve(shot, frame);
+    shot_.pose(shot, frame);  // a character is drawn in this frame's pose
     last_shot_ = std::move(shot);
+    last_frame_ = frame;
     has_shot_ = true;
     frame_.solved.resize(tracked.layers.size());
     for (std::size_t i = 0; i < frame_.solved.size(); ++i) {
@@ -39,7 +43,8 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
           still.layers[i].anchor =
               SurfacePoint{t.maximum.face, float(t.maximum.alpha), float(t.maximum.beta)};
       }
-      const std::vector<SolvedLayer>& solved = still_.solve(still, viewer);
+      HighlightSolver& still_solver = shot_.still_solver();
+      const std::vector<SolvedLayer>& solved = still_solver.solve(still, viewer);
       for (std::size_t i = 0; i < solved.size(); ++i) {
         SolvedLayer s = solved[i];
         const SolvedLayer& t = tracked.layers[i].solved;
@@ -47,7 +52,7 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
         if (s.found) s.frame = apply_offsets(s.automatic, shown.layers[i].offsets);
         frame_.solved[i] = s;
       }
-      frame_.searched = frame_.searched || still_.stats().searched;
+      frame_.searched = frame_.searched || still_solver.stats().searched;
     }
     if (frame_.searched) {
       frame_.search_ms = ms_since(start);
@@ -55,8 +60,10 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
     }
   } else {
     has_shot_ = false;
-    frame_.solved = still_.solve(shown, viewer);
-    const SolveStats& s = still_.stats();
+    shot_.pose(shown, frame);  // the rest pose
+    HighlightSolver& still = shot_.still_solver();
+    frame_.solved = still.solve(shown, viewer);
+    const SolveStats& s = still.stats();
     frame_.searched = s.searched;
     if (s.searched) {
       frame_.search_ms = s.search_ms;
@@ -78,6 +85,7 @@ bool ShotScene::track_ahead(double budget_ms) {
   while (shot_.cached_frames() < count
          && (shot_.cached_frames() == before || ms_since(start) < budget_ms))
     shot_.solve(last_shot_, t.first + int(shot_.cached_frames()));
+  shot_.pose(last_shot_, last_frame_);      // back to the frame on show
   tracked_before_ = shot_.frames_solved();  // frames tracked ahead are no search of a frame shown
   return shot_.cached_frames() < count;
 }

@@ -118,6 +118,8 @@ struct ToonRenderer::State {
   // shift/scale is off: left on, it silently rescales vertexMC for models far from the origin
   // or outside about 0.1–1000 units, and the projector uniforms missed the surface.
   glm::dvec3 origin{0.0};
+  double size = 0;            // the surface's diagonal when it was set
+  std::uint64_t pose_id = 0;  // the surface's pose uploaded
   Array<glm::vec3> directions;
   std::unique_ptr<SilhouetteExtractor> silhouettes;
   SilhouetteStyle style;
@@ -498,9 +500,10 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.surface_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
   s.lines_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
   s.joints_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
-  const double size = glm::length(glm::dvec3(box.max) - glm::dvec3(box.min));
+  s.size = glm::length(glm::dvec3(box.max) - glm::dvec3(box.min));
+  s.pose_id = surface.pose_id();
   s.directions =
-      smooth_directions(surface.topology(), weighted_principal_directions(curvature, size),
+      smooth_directions(surface.topology(), weighted_principal_directions(curvature, s.size),
                         surface.vertex_normals(), direction_smoothing);
   detail::set_tangent_arrays(s.polydata, s.directions);
   s.tangent_source = TangentSource::PrincipalDirections;
@@ -524,6 +527,28 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.silhouettes_dirty = true;
   s.regions_uploaded = false;  // one texel per face of this mesh
   s.upload_regions();
+}
+
+void ToonRenderer::update_pose(const CurvatureField& curvature, int direction_smoothing) {
+  State& s = *state_;
+  if (!s.surface || !s.polydata || s.pose_id == s.surface->pose_id()) return;
+  const Surface& surface = *s.surface;
+  s.pose_id = surface.pose_id();
+  detail::set_points(s.polydata, surface.mesh(), surface.vertex_normals(), s.origin);
+  if (s.tangent_source == TangentSource::PrincipalDirections) {
+    s.directions =
+        smooth_directions(surface.topology(), weighted_principal_directions(curvature, s.size),
+                          surface.vertex_normals(), direction_smoothing);
+    detail::set_tangent_arrays(s.polydata, s.directions);
+    s.map_tangent_attributes();
+  }
+  // The extractor holds the face normals of the pose it was made on.
+  SilhouetteOptions options;
+  options.border_edges = s.style.border_edges;
+  options.crease_angle_degrees = s.style.crease_angle_degrees;
+  s.silhouettes = std::make_unique<SilhouetteExtractor>(surface.mesh(), surface.topology(),
+                                                        surface.face_normals(), options);
+  s.silhouettes_dirty = true;
 }
 
 void ToonRenderer::set_tangents(const Array<glm::vec3>& tangents) {

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "glint/mesh/closest_point.hpp"
 #include "glint/shot/document_at_frame.hpp"
 
 namespace glint {
@@ -91,11 +92,47 @@ ProjectorFrame tracked_frame(const ProjectorFrame& frame, const ProjectorFrame& 
   return out;
 }
 
-ShotSolver::ShotSolver(const Surface& surface, const CurvatureField& curvature)
-    : solver_(surface, curvature) {}
+ShotSolver::ShotSolver(const Surface& surface, const CurvatureField& curvature) {
+  solver_.emplace(surface, curvature);
+}
+
+ShotSolver::ShotSolver(Surface& surface, const SceneContents& scene,
+                       const CurvatureOptions& options)
+    : posable_(&surface),
+      scene_(&scene),
+      curvature_options_(options),
+      poses_(std::make_unique<ClipPoses>(scene)) {}
+
+HighlightSolver& ShotSolver::still_solver() {
+  if (posable_ && (!solver_ || solver_pose_ != posable_->pose_id())) {
+    solver_.emplace(*posable_, posable_->curvature(curvature_options_));
+    solver_pose_ = posable_->pose_id();
+  }
+  return *solver_;
+}
+
+bool ShotSolver::move_to(const PoseKey& key) {
+  // The surface says which pose it is in, whoever moved it there (Studio's views share one).
+  const std::uint64_t tag = pose_tag(key);
+  if (!posable_ || posable_->pose_tag() == tag) return false;
+  if (key.clip < 0) {
+    posable_->set_positions(posable_->rest_positions(), tag);
+  } else {
+    posable_->set_positions(*poses_->positions(key), tag);
+  }
+  return true;
+}
+
+bool ShotSolver::pose(const HighlightDocument& document, int frame) {
+  if (!posable_) return false;
+  const Timeline& t = document.timeline;
+  return move_to(pose_key(*scene_, t, std::clamp(frame, t.first, t.last)));
+}
 
 TrackedFrame ShotSolver::step(const HighlightDocument& document, int frame,
                               const TrackedFrame* previous) {
+  if (posable_) move_to(pose_key(*scene_, document.timeline, frame));
+  HighlightSolver& solver = still_solver();
   HighlightDocument at = document_at_frame(document, frame);
   // Each layer follows the maximum it showed the last time it was found.
   std::vector<const SolvedLayer*> last(at.layers.size(), nullptr);
@@ -109,7 +146,7 @@ TrackedFrame ShotSolver::step(const HighlightDocument& document, int frame,
       at.layers[i].anchor = SurfacePoint{m.face, float(m.alpha), float(m.beta)};
     }
   }
-  const std::vector<SolvedLayer>& solved = solver_.solve(at, viewer_of(at.camera));
+  const std::vector<SolvedLayer>& solved = solver.solve(at, viewer_of(at.camera));
   TrackedFrame out;
   out.frame = frame;
   out.layers.resize(at.layers.size());
@@ -125,7 +162,14 @@ TrackedFrame ShotSolver::step(const HighlightDocument& document, int frame,
     t.solved.automatic = tracked_frame(t.solved.automatic, p->automatic);
     t.solved.frame = apply_offsets(t.solved.automatic, at.layers[i].offsets);
     const glm::vec2 size = p->automatic.size;
-    const double moved = glm::length(t.solved.maximum.position - p->maximum.position);
+    // Measured from where the previous maximum's surface point is now (a character's skin may
+    // have carried it).
+    const IntensityMaximum& m = p->maximum;
+    const glm::dvec3 carried_to =
+        surface_position(solver.surface().mesh(),
+                         SurfacePoint{m.face, float(m.alpha), float(m.beta)})
+            .value_or(m.position);
+    const double moved = glm::length(t.solved.maximum.position - carried_to);
     t.jumped = at.layers[i].anchor_mode == AnchorMode::Maximum
                && moved > 0.5 * double(std::max(size.x, size.y));
   }

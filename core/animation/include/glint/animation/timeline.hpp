@@ -1,6 +1,8 @@
 #pragma once
 // A document's time axis: the shot's frame range (inclusive, whole frames), its rate and the
-// frame the artist is on.
+// frame the artist is on; for a character, the animation clip it plays from its first frame.
+
+#include <string>
 
 namespace glint {
 
@@ -9,6 +11,7 @@ struct Timeline {
   int last = 120;
   double fps = 24;
   int current = 1;
+  std::string clip;  // a character's clip by name; empty: the rest pose
 
   bool operator==(const Timeline&) const = default;
   int frame_count() const { return last - first + 1; }

@@ -151,7 +151,7 @@ struct HighlightDocument {
   Track<Orbit> camera_keys;      // the projection itself is not keyed
 
   bool operator==(const HighlightDocument&) const = default;
-  bool animated() const;  // any key on any channel
+  bool animated() const;  // any key on any channel, or a character's clip playing
 };
 
 // The viewer a camera defines: the eye for perspective, the direction towards it for parallel

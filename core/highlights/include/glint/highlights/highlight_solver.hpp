@@ -45,10 +45,12 @@ class HighlightSolver {
   // One entry per document layer (halfway-vector layers need no search and are not found).
   const std::vector<SolvedLayer>& solve(const HighlightDocument& document, const Viewer& viewer);
   const SolveStats& stats() const { return stats_; }
+  const Surface& surface() const { return surface_; }
   // Drops the cached search (a result is the same with or without it).
   void reset();
 
-  // The projector radius the document asks for, resolved against the model's size.
+  // The projector radius the document asks for, resolved against the model's size (a
+  // character's at its rest pose, so that it keeps its size while the character moves).
   double projector_radius(const HighlightDocument& document) const;
 
  private:

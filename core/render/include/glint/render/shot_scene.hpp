@@ -18,6 +18,10 @@ namespace glint {
 class ShotScene {
  public:
   ShotScene(const Surface& surface, const CurvatureField& curvature);
+  // A character: a document whose timeline plays one of `scene`'s clips is solved on each
+  // frame's pose, and prepare() leaves `surface` in the pose of the frame it prepared (the rest
+  // pose for a document without a clip). Draw it after set_surface()/update_pose().
+  ShotScene(Surface& surface, const SceneContents& scene);
 
   struct Frame {
     std::vector<SolvedLayer> solved;  // one per layer of `shown`, fitted to the textures
@@ -36,7 +40,7 @@ class ShotScene {
                        const CameraState& camera, const Viewer& viewer,
                        const TextureLookup& textures, bool preview = false);
   // Drops the still document's cached search (the result is the same with or without it).
-  void reset() { still_.reset(); }
+  void reset() { shot_.still_solver().reset(); }
   // Tracks further frames of the keyed document last prepared, at least one and then for about
   // `budget_ms` at most;
   // true while frames of its shot remain. Studio calls it when idle, so that a later jump finds
@@ -44,11 +48,11 @@ class ShotScene {
   bool track_ahead(double budget_ms);
 
  private:
-  HighlightSolver still_;
   ShotSolver shot_;
   Frame frame_;
   std::size_t tracked_before_ = 0;
   HighlightDocument last_shot_;  // what the last keyed prepare() tracked
+  int last_frame_ = 0;           // and the frame it prepared
   bool has_shot_ = false;
 };
 

@@ -51,6 +51,11 @@ class ToonRenderer {
   static constexpr int kDefaultDirectionSmoothing = 24;
   void set_surface(const Surface& surface, const CurvatureField& curvature,
                    int direction_smoothing = kDefaultDirectionSmoothing);
+  // The surface given to set_surface() in a new pose (Surface::set_positions(): a character's
+  // frame): positions, normals, principal directions and silhouettes follow it; the regions,
+  // layers, light and camera stay. Nothing when the surface has not moved since.
+  void update_pose(const CurvatureField& curvature,
+                   int direction_smoothing = kDefaultDirectionSmoothing);
   // The per-vertex tangent directions the shader interpolates (smoothed principal directions,
   // or the tangents given to set_tangents()).
   const Array<glm::vec3>& tangent_directions() const;

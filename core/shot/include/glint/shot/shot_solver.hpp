@@ -19,10 +19,19 @@
 // Frames are cached until the document changes (other than in its offsets, which never change
 // what a layer tracks), so frame N is the same picture whether one plays, scrubs or jumps there,
 // in Studio or in the CLI.
+//
+// A character whose timeline plays a clip is solved on each frame's pose: the solver moves the
+// surface there first (clip_poses.hpp). A layer's maximum of the previous frame is carried
+// through the deformation — the same face and barycentric point, now where the skin took it —
+// and the nearest maximum to that point is chosen, so a highlight on the sword stays on the
+// sword when the arm swings.
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "glint/character/clip_poses.hpp"
 #include "glint/highlights/highlight_solver.hpp"
 
 namespace glint {
@@ -54,7 +63,17 @@ ProjectorFrame tracked_frame(const ProjectorFrame& frame, const ProjectorFrame& 
 
 class ShotSolver {
  public:
+  // A still model.
   ShotSolver(const Surface& surface, const CurvatureField& curvature);
+  // A character (`scene` holds its rig and clips): frames are solved on their poses, and the
+  // solver moves `surface` to them. Curvature is estimated with `options` on every pose.
+  ShotSolver(Surface& surface, const SceneContents& scene, const CurvatureOptions& options = {});
+
+  // Moves a character's surface to the pose of `frame` of the document's clip (the rest pose
+  // without one), for drawing that frame; true when it moved. A still model never moves.
+  bool pose(const HighlightDocument& document, int frame);
+  // The solver of the surface's current pose.
+  HighlightSolver& still_solver();
 
   // Frame `frame` of the document's range (clamped into it), tracked from its first frame.
   const TrackedFrame& solve(const HighlightDocument& document, int frame);
@@ -65,9 +84,15 @@ class ShotSolver {
 
  private:
   TrackedFrame step(const HighlightDocument& document, int frame, const TrackedFrame* previous);
+  bool move_to(const PoseKey& key);
 
-  HighlightSolver solver_;
-  HighlightDocument document_;  // what the cache holds frames of (tracking_key of the document)
+  Surface* posable_ = nullptr;  // a character's surface, which poses move
+  const SceneContents* scene_ = nullptr;
+  CurvatureOptions curvature_options_;
+  std::unique_ptr<ClipPoses> poses_;
+  std::optional<HighlightSolver> solver_;
+  std::uint64_t solver_pose_ = 0;  // the surface's pose_id() the solver was made on
+  HighlightDocument document_;     // what the cache holds frames of (tracking_key of the document)
   std::vector<TrackedFrame> frames_;
   TrackedFrame result_;  // the frame asked for, with its offsets
   std::size_t solved_count_ = 0;
