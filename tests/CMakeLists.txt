@@ -17,8 +17,11 @@ add_test(NAME CoreRooms.IncludesPointDown
                  ${PROJECT_SOURCE_DIR}/core)
 add_test(NAME CoreRooms.TheCheckFindsBreaks
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_rooms.py --self-test)
+# Every Studio test function is a CTest entry (tests/architecture/check_ui_tests_listed.py).
+add_test(NAME StudioTests.EveryFunctionIsListed
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_ui_tests_listed.py)
 set_tests_properties(CoreRooms.IncludesPointDown CoreRooms.TheCheckFindsBreaks
-                     PROPERTIES LABELS unit)
+                     StudioTests.EveryFunctionIsListed PROPERTIES LABELS unit)
 if(TARGET glint_render)
   add_subdirectory(render)
 endif()

@@ -31,6 +31,8 @@ set(glint_ui_test_functions
   oneBrushSizeInThePainterAndOnTheModel
   paintingOnTheModelLandsInTheTextureThroughTheProjector
   layersOnDifferentPartsWithRegions
+  aCharactersPartsAreRegionsByName
+  aCharactersClipPlaysAndTheHighlightRidesOnItsPart
   saveQuitReopenFindsEverything
   lightGizmoDragMovesTheLight
   viewportSurvivesReparentingAndResizing

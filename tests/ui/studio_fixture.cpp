@@ -147,4 +147,10 @@ std::filesystem::path write_two_sphere_character(const std::filesystem::path& di
   return file;
 }
 
+std::filesystem::path write_leaping_character(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "leap.gltf";
+  std::ofstream(file) << leaping_sword_character(4);
+  return file;
+}
+
 }  // namespace glint::test

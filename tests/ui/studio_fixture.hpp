@@ -58,5 +58,8 @@ std::filesystem::path write_two_spheres(const std::filesystem::path& dir);
 // The same as a glTF character: node "Head" (mesh "HeadMesh", material "Skin") at x < 0 and
 // node "Sword" (mesh "SwordMesh", material "Steel") at x > 0.
 std::filesystem::path write_two_sphere_character(const std::filesystem::path& dir);
+// Its animated cousin (leaping_sword_character): Head at x = −1.5, Sword at 1.5, and clip "Leap"
+// (1 s) that moves the Sword to (−1.5, 4, 0) between 0.5 s and 0.5 s + 1/24.
+std::filesystem::path write_leaping_character(const std::filesystem::path& dir);
 
 }  // namespace glint::test

@@ -14,6 +14,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
+#include <QPainter>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QProgressBar>
@@ -30,8 +31,10 @@
 #include <QVBoxLayout>
 #include <glm/geometric.hpp>
 
+#include "glint/io/document_check.hpp"
 #include "glint/io/mesh_io.hpp"
 #include "glint/io/sidecar.hpp"
+#include "glint/render/camera_navigation.hpp"
 #include "glint/render/highlight_textures.hpp"
 #include "glint/shot/document_keys.hpp"
 
@@ -473,6 +476,88 @@ class StudioTest : public QObject {
                  .properties_panel()
                  ->findChild<QComboBox*>("region_part")
                  ->isVisibleTo(g.window().properties_panel()));
+  }
+
+  // A character plays a clip: the Timeline's Clip box makes the clip's range the shot's, and
+  // scrubbing every frame with nothing keyed, the highlight on the Sword's material is drawn on
+  // the Sword's pixels as it leaps over the Head — the Sword's faces in the frame's pose, drawn
+  // alone (front faces, as the view projects them) into a part mask off screen.
+  void aCharactersClipPlaysAndTheHighlightRidesOnItsPart() {
+    StudioFixture f;
+    QVERIFY(f.open(write_leaping_character(dir()), dir() / "leap.glint.json"));
+    f.mark_layer(0);
+    f.document().edit_layer(0, "Region", [&](HighlightLayer& l) {
+      l.region = part_region(f.document().model().scene, "Steel");
+    });
+    auto* clip = f.window().findChild<QComboBox*>("Clip");
+    QVERIFY(clip && clip->isVisibleTo(&f.window()));
+    const int leap = clip->findData(QString("Leap"));
+    QVERIFY(leap > 0);
+    clip->setCurrentIndex(leap);
+    Q_EMIT clip->activated(leap);
+    const Timeline& t = f.document().highlights().timeline;
+    QCOMPARE(t.clip, std::string("Leap"));
+    QCOMPARE(t.first, 1);
+    QCOMPARE(t.last, 25);
+    CameraState view;  // along −z at both places of the Sword
+    view.position = {0, 2, 20};
+    view.focal_point = {0, 2, 0};
+    view.parallel_scale = 4;
+    apply_camera_state(f.viewport().camera(), view);
+    f.viewport().camera_moved();
+    const std::vector<std::uint32_t> steel = faces_named(f.document().model().scene, "Steel");
+    for (int frame = t.first; frame <= t.last; ++frame) {
+      f.document().set_frame(frame);
+      const QImage image = f.grab().convertToFormat(QImage::Format_RGB32);
+      const double ratio = f.viewport().pixel_ratio();
+      const Surface& s = f.document().surface();
+      const float top = frame <= 13 ? 0.f : 4.f;
+      const float sword_y = s.mesh().positions[s.mesh().triangles[steel[0]].x].y;
+      QVERIFY2(frame <= 13 ? sword_y < 1.01f : sword_y > 2.99f,
+               qPrintable(QString("frame %1: the Sword is not in the frame's pose").arg(frame)));
+      QImage mask(image.size(), QImage::Format_Grayscale8);
+      mask.fill(0);
+      {
+        QPainter painter(&mask);
+        painter.setPen(QPen(Qt::white, 2.0));  // a pixel's slack around the part's rim
+        painter.setBrush(Qt::white);
+        for (const std::uint32_t face : steel) {
+          const glm::uvec3 tri = s.mesh().triangles[face];
+          if (s.face_normals()[face].z <= 0.f) continue;  // seen from +z
+          QPolygonF polygon;
+          for (int k = 0; k < 3; ++k) {
+            const glm::vec2 p = f.viewport().to_screen(s.mesh().positions[tri[k]]);
+            polygon << QPointF(p.x * ratio, p.y * ratio);
+          }
+          painter.drawPolygon(polygon);
+        }
+      }
+      std::size_t marked = 0, on_part = 0;
+      for (int y = 0; y < image.height(); ++y) {
+        const auto* row = reinterpret_cast<const QRgb*>(image.constScanLine(y));
+        for (int x = 0; x < image.width(); ++x) {
+          const QRgb c = row[x];
+          if (!(qGreen(c) > 150 && qRed(c) < 110 && qBlue(c) < 110)) continue;
+          ++marked;
+          on_part += qGray(mask.pixel(x, y)) > 0;
+        }
+      }
+      QVERIFY2(marked > 30, qPrintable(QString("frame %1: no highlight drawn").arg(frame)));
+      QVERIFY2(on_part == marked, qPrintable(QString("frame %1: %2 of %3 highlight pixels off "
+                                                     "the Sword (at y = %4)")
+                                                 .arg(frame)
+                                                 .arg(marked - on_part)
+                                                 .arg(marked)
+                                                 .arg(top)));
+    }
+    // Back to the rest pose, and the clip comes back with Undo.
+    clip->setCurrentIndex(0);
+    Q_EMIT clip->activated(0);
+    QVERIFY(f.document().highlights().timeline.clip.empty());
+    f.grab();
+    QCOMPARE(f.document().surface().mesh().positions, f.document().surface().rest_positions());
+    f.document().undo_stack()->undo();
+    QCOMPARE(f.document().highlights().timeline.clip, std::string("Leap"));
   }
 
   void layersOnDifferentPartsWithRegions() {

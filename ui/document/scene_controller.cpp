@@ -31,7 +31,10 @@ void SceneController::model_replaced() {
   ahead_.stop();
   scene_.reset();
   renderer_->set_surface(document_.surface(), document_.curvature());
-  scene_ = std::make_unique<ShotScene>(document_.surface(), document_.curvature());
+  // A character's frames are solved and drawn on their poses; the views share its surface.
+  scene_ = document_.has_clips()
+               ? std::make_unique<ShotScene>(document_.posable_surface(), document_.model().scene)
+               : std::make_unique<ShotScene>(document_.surface(), document_.curvature());
   ramp_.clear();
   document_changed();
 }
@@ -109,6 +112,7 @@ void SceneController::prepare_frame() {
   stats_.faces = f.faces;
   stats_.solved = f.solved_faces;
   not_drawn_ = f.layers.not_drawn;
+  renderer_->update_pose(document_.curvature());  // nothing unless the frame's pose is new
   renderer_->set_layers(f.layers.layers);
   if (!filter_.only_layer && keyed.animated() && !ahead_.isActive()) ahead_.start(0);
 }

@@ -37,7 +37,12 @@ class StudioDocument : public QObject {
   bool has_model() const { return model_ != nullptr; }
   const LoadedModel& model() const { return *model_; }
   const Surface& surface() const { return *model_->surface; }
-  const CurvatureField& curvature() const { return *model_->curvature; }
+  // A character's views pose the surface for the frame they draw (ShotScene); the curvature is
+  // that of the pose it is in.
+  Surface& posable_surface() { return *model_->surface; }
+  const CurvatureField& curvature() const { return model_->surface->curvature(CurvatureOptions{}); }
+  // A character with clips to play.
+  bool has_clips() const { return has_model() && !model_->scene.clips.empty(); }
   const HighlightDocument& highlights() const { return highlights_; }
   const HighlightDocument& shown() const { return shown_document_; }
   const std::filesystem::path& sidecar_path() const { return sidecar_; }

@@ -5,6 +5,7 @@
 #include <set>
 
 #include <QAction>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -14,6 +15,8 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+
+#include "glint/character/clip_poses.hpp"
 
 #include "document/studio_document.hpp"
 #include "timeline/curve_view.hpp"
@@ -95,6 +98,16 @@ TimelinePanel::TimelinePanel(StudioDocument& document, QWidget* parent)
   fps_->setDecimals(3);
   fps_->setKeyboardTracking(false);
   bar->addWidget(fps_);
+  bar->addSpacing(8);
+  clip_label_ = new QLabel(tr("Clip"), this);
+  bar->addWidget(clip_label_);
+  clip_ = new QComboBox(this);
+  clip_->setObjectName("Clip");
+  clip_->setToolTip(
+      tr("The character's animation clip: it plays from the first frame, and the "
+         "shot's range becomes the clip's"));
+  clip_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  bar->addWidget(clip_);
   bar->addStretch(1);
   curves_action_ =
       action(tr("Curves"), tr("Show the curves of the selected channels"), QKeySequence());
@@ -134,8 +147,26 @@ TimelinePanel::TimelinePanel(StudioDocument& document, QWidget* parent)
   connect(first_, &QSpinBox::valueChanged, this, set_range);
   connect(last_, &QSpinBox::valueChanged, this, set_range);
   connect(fps_, &QDoubleSpinBox::valueChanged, this, set_range);
+  connect(clip_, &QComboBox::activated, this, [this](int index) {
+    const std::string name = clip_->itemData(index).toString().toStdString();
+    if (name == document_.highlights().timeline.clip) return;
+    const SceneContents& scene = document_.model().scene;
+    const std::optional<std::size_t> clip = find_clip(scene, name);
+    document_.edit_keys(clip ? tr("Play Clip %1").arg(clip_->itemText(index)) : tr("Rest Pose"),
+                        [&](HighlightDocument& d) {
+                          if (clip)
+                            d.timeline = timeline_for_clip(scene.clips[*clip], d.timeline);
+                          else
+                            d.timeline.clip.clear();
+                        });
+    refresh();
+  });
   connect(&document_, &StudioDocument::changed, this, &TimelinePanel::refresh);
-  connect(&document_, &StudioDocument::model_replaced, this, [this] { pause(); });
+  connect(&document_, &StudioDocument::model_replaced, this, [this] {
+    pause();
+    refresh_clips();
+  });
+  refresh_clips();
   refresh();
 }
 
@@ -157,7 +188,24 @@ void TimelinePanel::refresh() {
   first_->setValue(t.first);
   last_->setValue(t.last);
   fps_->setValue(t.fps);
+  const QSignalBlocker e(clip_);
+  const int at = clip_->findData(QString::fromStdString(t.clip));
+  clip_->setCurrentIndex(at >= 0 ? at : 0);
   setEnabled(document_.has_model());
+}
+
+void TimelinePanel::refresh_clips() {
+  const QSignalBlocker block(clip_);
+  clip_->clear();
+  const bool clips = document_.has_model() && !document_.model().scene.clips.empty();
+  clip_label_->setVisible(clips);
+  clip_->setVisible(clips);
+  if (!clips) return;
+  clip_->addItem(tr("Rest pose"), QString());
+  for (const AnimationClip& c : document_.model().scene.clips)
+    clip_->addItem(
+        tr("%1 (%2 s)").arg(QString::fromStdString(c.name)).arg(c.duration_seconds(), 0, 'f', 2),
+        QString::fromStdString(c.name));
 }
 
 void TimelinePanel::step(int frames) {

@@ -1,10 +1,10 @@
 #pragma once
 // The Timeline dock: transport (start, previous key, previous frame, play/pause, next frame,
 // next key, end, loop), the auto-key record button, the current frame and the shot's start, end
-// and rate, and the dope sheet (or the curve view) under them. Playback runs at the document's rate
-// on the wall clock and drops frames the machine cannot draw in time; rate_shown() is what it
-// really managed. The actions carry the shortcuts (Space, ←/→, ↑/↓, Home/End) for the main window's
-// menu.
+// and rate, the clip a character plays (its range becomes the shot's), and the dope sheet (or the
+// curve view) under them. Playback runs at the document's rate on the wall clock and drops frames
+// the machine cannot draw in time; rate_shown() is what it really managed. The actions carry the
+// shortcuts (Space, ←/→, ↑/↓, Home/End) for the main window's menu.
 
 #include <deque>
 
@@ -12,7 +12,9 @@
 #include <QWidget>
 
 class QAction;
+class QComboBox;
 class QDoubleSpinBox;
+class QLabel;
 class QSpinBox;
 class QStackedWidget;
 class QTimer;
@@ -55,6 +57,7 @@ class TimelinePanel : public QWidget {
 
  private:
   void refresh();
+  void refresh_clips();
   void tick();
 
   StudioDocument& document_;
@@ -63,6 +66,8 @@ class TimelinePanel : public QWidget {
   QStackedWidget* views_;
   QSpinBox *frame_, *first_, *last_;
   QDoubleSpinBox* fps_;
+  QLabel* clip_label_;
+  QComboBox* clip_;
   QAction *play_, *loop_, *auto_key_, *start_, *end_, *previous_frame_, *next_frame_,
       *previous_key_, *next_key_, *curves_action_;
   QTimer* timer_;

@@ -51,8 +51,9 @@ void RegionOverlay::show(const Surface* surface, const LayerRegion* region) {
   const bool visible = surface && region && region->kind != LayerRegion::Kind::Whole;
   actor_->SetVisibility(visible);
   if (!visible) return;
-  if (surface == surface_ && *region == shown_) return;
-  if (surface != surface_) {
+  const bool moved = surface != surface_ || surface->pose_id() != pose_id_;
+  if (!moved && *region == shown_) return;
+  if (moved) {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(vtkIdType(surface->mesh().vertex_count()));
@@ -62,6 +63,7 @@ void RegionOverlay::show(const Surface* surface, const LayerRegion* region) {
     }
     polydata_->SetPoints(points);
     surface_ = surface;
+    pose_id_ = surface->pose_id();
   }
   shown_ = *region;
   const auto& triangles = surface->mesh().triangles;

@@ -2,6 +2,8 @@
 // Shows the current layer's region on the model while the region tools are active: the edges of
 // its faces in the accent colour over the toon shading. Rebuilt only when the region changes.
 
+#include <cstdint>
+
 #include <vtkSmartPointer.h>
 
 #include "glint/highlights/highlight_document.hpp"
@@ -29,6 +31,7 @@ class RegionOverlay {
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkPolyData> polydata_;
   const Surface* surface_ = nullptr;
+  std::uint64_t pose_id_ = 0;  // the surface's pose the points are of
   LayerRegion shown_;
   std::size_t face_count_ = 0;
 };

@@ -56,7 +56,10 @@ StudioViewport::StudioViewport(StudioDocument& document, BrushSettings& brush, Q
   region_ = std::make_unique<RegionOverlay>(renderer());
   overlay_ = new ViewportOverlay(this);
   overlay_->resize(size());
-  connect(this, &VtkViewport::about_to_render, this, [this] { scene_->prepare_frame(); });
+  connect(this, &VtkViewport::about_to_render, this, [this] {
+    scene_->prepare_frame();
+    update_region();  // a character's region follows its pose
+  });
   connect(this, &VtkViewport::frame_rendered, this, [this] { after_frame(); });
   connect(scene_.get(), &SceneController::needs_render, this, [this] { update(); });
   connect(&document_, &StudioDocument::current_layer_changed, this, [this] {
