@@ -11,7 +11,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "glint/character/rig.hpp"
+#include "glint/highlights/highlight_solver.hpp"
 #include "glint/mesh/bounds.hpp"
+#include "glint/mesh/elapsed.hpp"
+#include "glint/mesh/normals.hpp"
+#include "glint/mesh/surface.hpp"
 
 #include "bench_models.hpp"
 
@@ -84,6 +88,57 @@ void BM_PoseCharacter(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PoseCharacter)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The whole per-pose update a shot makes on each frame of a clip: skinning, face and vertex
+// normals, the face clusters' cones, the curvature on the rest pose's neighbourhoods, and one
+// projected layer's search and projector frame (a new solver, as ShotSolver makes per pose).
+// Counters give the share of each step, in ms per pose. The neighbourhoods are found once,
+// before the timed loop (their size is the `stencil_MB` counter).
+void BM_PoseUpdate(benchmark::State& state) {
+  const TriangleMesh& mesh = mesh_for(state.range(0));
+  const Rig rig = synthetic_rig(mesh);
+  Surface surface(mesh);
+  surface.clusters();
+  surface.set_positions(posed_positions(rig, node_transforms(rig, 0, 0.0)));
+  surface.curvature({});  // finds the neighbourhoods on the rest pose
+  HighlightDocument document;
+  document.light = Light::directional({0.4f, 0.6f, 1.f});
+  document.layers.resize(1);
+  const BoundingBox box = bounding_box(mesh);
+  const glm::vec3 centre = 0.5f * (box.min + box.max);
+  const Viewer viewer = Viewer::perspective(centre + glm::vec3(0, 0, 2 * box.diagonal()));
+  double ticks = 0, skin_ms = 0, normals_ms = 0, curvature_ms = 0, solve_ms = 0;
+  std::size_t found = 0;
+  for (auto _ : state) {
+    ticks = std::fmod(ticks + 1.7, 100.0);
+    auto t = std::chrono::steady_clock::now();
+    Array<glm::vec3> positions = posed_positions(rig, node_transforms(rig, 0, ticks));
+    skin_ms += ms_since(t);
+    t = std::chrono::steady_clock::now();
+    surface.set_positions(std::move(positions));  // face and vertex normals, cluster cones
+    normals_ms += ms_since(t);
+    t = std::chrono::steady_clock::now();
+    const CurvatureField& curvature = surface.curvature({});
+    curvature_ms += ms_since(t);
+    t = std::chrono::steady_clock::now();
+    HighlightSolver solver(surface, curvature);
+    found += solver.solve(document, viewer)[0].found ? 1 : 0;
+    solve_ms += ms_since(t);
+  }
+  const double n = double(state.iterations());
+  state.counters["skin_ms"] = skin_ms / n;
+  state.counters["normals_clusters_ms"] = normals_ms / n;
+  state.counters["curvature_ms"] = curvature_ms / n;
+  state.counters["solve_ms"] = solve_ms / n;
+  state.counters["found"] = double(found) / n;
+  state.counters["faces"] = double(mesh.face_count());
+  CurvatureStencil stencil = build_curvature_stencil(
+      surface.rest_positions(), surface.topology(), {}, mean_edge_length(mesh, surface.topology()));
+  state.counters["stencil_MB"] =
+      double(stencil.entries.size() * sizeof(CurvatureStencil::Entry)) / (1 << 20);
+}
+
+BENCHMARK(BM_PoseUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace glint::bench
