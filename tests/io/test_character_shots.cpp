@@ -36,20 +36,8 @@ fs::path leaping_folder() {
   return dir;
 }
 
-// One projected layer over the whole model, anchored on the Sword on the first frame.
 HighlightDocument leap_document(const SceneContents& scene) {
-  HighlightDocument d;
-  d.model_file = "leap.gltf";
-  d.light = Light::directional({0, 0, 1});
-  d.camera.position = {0, 2, 20};
-  d.camera.focal_point = {0, 2, 0};
-  d.camera.parallel_scale = 5;
-  d.timeline = timeline_for_clip(scene.clips.at(0), Timeline{});
-  HighlightLayer l;
-  l.id = 1;
-  l.anchor = SurfacePoint{faces_named(scene, "Steel").at(0), 0.3f, 0.3f};
-  d.layers = {l};
-  return d;
+  return test::leaping_sword_document(scene);
 }
 
 TEST(CharacterShots, TheClipsRangeIsTheTimelines) {

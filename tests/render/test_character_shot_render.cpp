@@ -35,20 +35,7 @@ struct LeapShot {
     fs::remove_all(dir);
     fs::create_directories(dir);
     std::ofstream(dir / "leap.gltf") << leaping_sword_character(3);
-    const LoadedMesh loaded = load_mesh(dir / "leap.gltf");
-    HighlightDocument d;
-    d.model_file = "leap.gltf";
-    d.light = Light::directional({0, 0, 1});
-    d.camera.position = {0, 2, 20};
-    d.camera.focal_point = {0, 2, 0};
-    d.camera.parallel_scale = 5;
-    d.timeline = timeline_for_clip(loaded.scene.clips.at(0), Timeline{});
-    HighlightLayer star;
-    star.id = 1;
-    star.name = "Star";
-    star.anchor = SurfacePoint{faces_named(loaded.scene, "Steel").at(0), 0.3f, 0.3f};
-    d.layers = {star};
-    save_sidecar(d, sidecar);
+    save_sidecar(leaping_sword_document(load_mesh(dir / "leap.gltf").scene), sidecar);
   }
   ~LeapShot() {
     std::error_code ignored;

@@ -5,6 +5,8 @@
 #include <glm/common.hpp>
 #include <nlohmann/json.hpp>
 
+#include "glint/character/clip_poses.hpp"
+
 #include "shapes.hpp"
 
 namespace glint::test {
@@ -166,6 +168,22 @@ std::string leaping_sword_character(int level) {
                        {{{1.5, 0, 0}}, {{1.5, 0, 0}}, {{-1.5, 4, 0}}, {{-1.5, 4, 0}}}}}};
   return gltf_scene({{"HeadMesh", {{sphere, "Skin"}}}, {"SwordMesh", {{sphere, "Steel"}}}}, nodes,
                     {0, 1}, {leap});
+}
+
+HighlightDocument leaping_sword_document(const SceneContents& scene) {
+  HighlightDocument d;
+  d.model_file = "leap.gltf";
+  d.light = Light::directional({0, 0, 1});
+  d.camera.position = {0, 2, 20};
+  d.camera.focal_point = {0, 2, 0};
+  d.camera.parallel_scale = 5;
+  d.timeline = timeline_for_clip(scene.clips.at(0), Timeline{});
+  HighlightLayer star;
+  star.id = 1;
+  star.name = "Star";
+  star.anchor = SurfacePoint{faces_named(scene, "Steel").at(0), 0.3f, 0.3f};
+  d.layers = {star};
+  return d;
 }
 
 }  // namespace glint::test

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "glint/character/scene_contents.hpp"
+#include "glint/highlights/highlight_document.hpp"
 #include "glint/mesh/triangle_mesh.hpp"
 
 namespace glint::test {
@@ -55,5 +57,10 @@ std::string two_sphere_character(double offset, int level);
 // The same two spheres at x = ∓1.5, with clip "Leap" (1 s): the Sword node stays at rest until
 // 0.5 s, then leaps in one tick of 1/24 s to (−1.5, 4, 0), above the Head, and stays there.
 std::string leaping_sword_character(int level);
+
+// Its shot: light and camera on +z, the camera looking at (0, 2, 0) with 5 units above and below,
+// the clip "Leap" on the timeline (frames 1–25 at 24 frames/s) and one projected layer "Star",
+// anchored on the Sword on the first frame. `scene` is the character's, as loaded.
+HighlightDocument leaping_sword_document(const SceneContents& scene);
 
 }  // namespace glint::test

@@ -144,6 +144,15 @@ struct ToonRenderer::State {
   bool regions_uploaded = false;
   bool any_region = false;
   void upload_regions();
+  // The silhouette extractor of the surface in its current pose, with the style's options.
+  void make_silhouettes() {
+    SilhouetteOptions options;
+    options.border_edges = style.border_edges;
+    options.crease_angle_degrees = style.crease_angle_degrees;
+    silhouettes = std::make_unique<SilhouetteExtractor>(surface->mesh(), surface->topology(),
+                                                        surface->face_normals(), options);
+    silhouettes_dirty = true;
+  }
 
   std::array<int, kMaxRenderLayers> installed_methods{};
   std::array<int, kMaxRenderLayers> installed_blends{};
@@ -519,12 +528,7 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.joint_stamps.assign(surface.mesh().vertex_count(), 0);
   s.joint_stamp = 0;
   s.silhouette_count = 0;
-  SilhouetteOptions options;
-  options.border_edges = s.style.border_edges;
-  options.crease_angle_degrees = s.style.crease_angle_degrees;
-  s.silhouettes = std::make_unique<SilhouetteExtractor>(surface.mesh(), surface.topology(),
-                                                        surface.face_normals(), options);
-  s.silhouettes_dirty = true;
+  s.make_silhouettes();
   s.regions_uploaded = false;  // one texel per face of this mesh
   s.upload_regions();
 }
@@ -542,13 +546,7 @@ void ToonRenderer::update_pose(const CurvatureField& curvature, int direction_sm
     detail::set_tangent_arrays(s.polydata, s.directions);
     s.map_tangent_attributes();
   }
-  // The extractor holds the face normals of the pose it was made on.
-  SilhouetteOptions options;
-  options.border_edges = s.style.border_edges;
-  options.crease_angle_degrees = s.style.crease_angle_degrees;
-  s.silhouettes = std::make_unique<SilhouetteExtractor>(surface.mesh(), surface.topology(),
-                                                        surface.face_normals(), options);
-  s.silhouettes_dirty = true;
+  s.make_silhouettes();  // the extractor holds the face normals of the pose it was made on
 }
 
 void ToonRenderer::set_tangents(const Array<glm::vec3>& tangents) {
@@ -612,13 +610,7 @@ void ToonRenderer::set_silhouettes(const SilhouetteStyle& style) {
   s.joints_actor->GetProperty()->SetColor(style.color.x, style.color.y, style.color.z);
   s.joints_actor->GetProperty()->SetPointSize(style.width);
 
-  if (topology_changed && s.surface) {
-    SilhouetteOptions options;
-    options.border_edges = style.border_edges;
-    options.crease_angle_degrees = style.crease_angle_degrees;
-    s.silhouettes = std::make_unique<SilhouetteExtractor>(s.surface->mesh(), s.surface->topology(),
-                                                          s.surface->face_normals(), options);
-  }
+  if (topology_changed && s.surface) s.make_silhouettes();
   s.silhouettes_dirty = true;
 }
 
