@@ -22,6 +22,7 @@
 #include "glint/shot/shot_solver.hpp"
 
 #include "gltf_writer.hpp"
+#include "models.hpp"
 
 namespace glint {
 namespace {
@@ -29,9 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path leaping_folder() {
-  const fs::path dir = fs::temp_directory_path() / "glint-character-shots-test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::scratch_folder("character-shots");
   std::ofstream(dir / "leap.gltf") << test::leaping_sword_character(3);
   return dir;
 }

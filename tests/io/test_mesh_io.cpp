@@ -185,8 +185,7 @@ TEST(MeshIo, SavedObjAndPlyReloadIdentically) {
   const LoadedMesh original = load_mesh(test::model_path("cgal/cow.off"));
   for (const char* ext : {".obj", ".ply", ".off"}) {
     SCOPED_TRACE(ext);
-    const auto file =
-        std::filesystem::temp_directory_path() / (std::string("glint-saved-cow") + ext);
+    const auto file = test::scratch_folder("saved") / (std::string("cow") + ext);
     save_mesh(original.mesh, file);
     const LoadedMesh again = load_mesh(file);
     std::filesystem::remove(file);
@@ -199,7 +198,7 @@ TEST(MeshIo, SavedObjAndPlyReloadIdentically) {
 
 TEST(MeshIo, SavedOffReloadsIdentically) {
   const LoadedMesh original = load_mesh(test::model_path("cgal/cow.off"));
-  const auto file = std::filesystem::temp_directory_path() / "glint-saved-cow.off";
+  const auto file = test::scratch_folder("saved") / "cow.off";
   save_mesh_off(original.mesh, file);
   const LoadedMesh again = load_mesh(file);
   std::filesystem::remove(file);

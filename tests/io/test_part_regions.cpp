@@ -14,6 +14,7 @@
 #include "glint/io/sidecar.hpp"
 
 #include "gltf_writer.hpp"
+#include "models.hpp"
 
 namespace glint {
 namespace {
@@ -21,9 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path two_spheres_folder() {
-  const fs::path dir = fs::temp_directory_path() / "glint-part-regions-test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::scratch_folder("part-regions");
   std::ofstream(dir / "knight.gltf") << test::two_sphere_character(3.0, 3);
   return dir;
 }

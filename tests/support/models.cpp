@@ -1,6 +1,7 @@
 #include "models.hpp"
 
 #include <cctype>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -30,6 +31,19 @@ std::string model_test_name(const std::string& relative) {
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return name;
+}
+
+std::filesystem::path scratch_folder(const std::string& tag) {
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = "glint-" + tag;
+  if (test) name += std::string("-") + test->test_suite_name() + "." + test->name();
+  name += "-" + std::to_string(::getpid());
+  for (char& c : name)
+    if (c == '/') c = '_';  // parameterised tests' names
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace glint::test

@@ -13,6 +13,10 @@ namespace glint::test {
 std::filesystem::path model_path(const std::string& relative);
 std::filesystem::path test_data_path(const std::string& relative);
 
+// A new empty folder in the temp folder for the running test alone: named for the test and the
+// process, since CTest runs the tests of one executable in parallel processes.
+std::filesystem::path scratch_folder(const std::string& tag);
+
 // Closed real models used across tests (name relative to the model cache).
 const std::vector<std::string>& real_models();
 
