@@ -63,7 +63,7 @@ int run_pose(const Tokens& tokens, std::ostream& out) {
   double ticks = 0;
   if (clip >= 0) {
     ticks = seconds * scene.clips[std::size_t(clip)].ticks_per_second;
-    posed.positions = posed_positions(scene.rig, node_transforms(scene.rig, clip, ticks));
+    posed.positions = posed_positions(scene.rig, clip, ticks);
   }
   save_mesh(posed, *target);
 

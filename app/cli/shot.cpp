@@ -48,7 +48,10 @@ Shot open_shot(const std::filesystem::path& sidecar, const std::optional<std::st
 }
 
 bool has_clips(const Shot& shot) {
-  return !shot.model->scene.clips.empty() && !shot.model->scene.rig.nodes.empty();
+  const SceneContents& scene = shot.model->scene;
+  for (std::size_t c = 0; c < scene.clips.size(); ++c)
+    if (scene.rig.animates(int(c))) return true;
+  return false;
 }
 
 std::unique_ptr<ShotSolver> make_shot_solver(const Shot& shot) {

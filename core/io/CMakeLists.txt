@@ -13,6 +13,7 @@ glint_core_room(io
     src/file_set.cpp
     src/mesh_io.cpp
     src/mesh_report.cpp
+    src/mesh_sequence.cpp
     src/obj_parse.cpp
     src/off_parse.cpp
     src/open_model.cpp

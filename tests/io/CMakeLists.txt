@@ -4,6 +4,7 @@ glint_core_tests(glint_io_tests
   test_atomic_file.cpp
   test_bad_input.cpp
   test_character_shots.cpp
+  test_mesh_sequences.cpp
   test_file_set.cpp
   test_mesh_io.cpp
   test_open_model.cpp

@@ -154,22 +154,20 @@ TEST(SceneImportAgainstVtk, AMultiNodeGltfFlattensToTheSameWorldGeometry) {
   EXPECT_GE(double(matched), 0.999 * double(ours.mesh.face_count()));
 }
 
-TEST(SkinningAgainstVtk, APosedGltfAgreesWithVtksSkinningAtEveryTime) {
-  // assimp's simple_skin: a strip of 10 vertices on two joints, one 5.5 s rotation clip.
-  const std::filesystem::path file = test::model_path("assimp/glTF2/simple_skin/simple_skin.gltf");
-  const LoadedMesh ours = load_mesh(file);
+// Our pose of `file`'s first clip against VTK's at each of `times` (seconds): every vertex of
+// ours near one of theirs and back, within 1e-4 of the diagonal. Returns how far the clip moved
+// a vertex from the mesh as loaded, at most.
+double largest_motion_matching_vtk(const std::filesystem::path& file, const LoadedMesh& ours,
+                                   std::initializer_list<double> times) {
   const Rig& rig = ours.scene.rig;
-  ASSERT_TRUE(rig.skinned());
-  ASSERT_EQ(rig.mesh_position.size(), ours.mesh.vertex_count());
-  ASSERT_EQ(ours.scene.clips.size(), 1u);
-  const double rate = ours.scene.clips[0].ticks_per_second;
+  const double rate = ours.scene.clips.at(0).ticks_per_second;
   const double tolerance = 1e-4 * bounding_box(ours.mesh).diagonal();
   double largest_motion = 0;
-  for (const double seconds : {0.0, 0.8, 1.7, 2.9, 4.1, 5.5}) {
+  for (const double seconds : times) {
     SCOPED_TRACE(seconds);
-    const Array<glm::vec3> posed = posed_positions(rig, node_transforms(rig, 0, seconds * rate));
+    const Array<glm::vec3> posed = posed_positions(rig, 0, seconds * rate);
     const VtkScene theirs = read_with_vtk(file, seconds);
-    ASSERT_FALSE(theirs.points.empty());
+    EXPECT_FALSE(theirs.points.empty());
     PointGrid their_points{tolerance, {}}, our_points{tolerance, {}};
     for (const glm::dvec3& p : theirs.points)
       their_points.add(p);
@@ -183,8 +181,34 @@ TEST(SkinningAgainstVtk, APosedGltfAgreesWithVtksSkinningAtEveryTime) {
     for (const glm::dvec3& p : theirs.points)
       EXPECT_TRUE(our_points.has_near(p));
   }
+  return largest_motion;
+}
+
+TEST(SkinningAgainstVtk, APosedGltfAgreesWithVtksSkinningAtEveryTime) {
+  // assimp's simple_skin: a strip of 10 vertices on two joints, one 5.5 s rotation clip.
+  const std::filesystem::path file = test::model_path("assimp/glTF2/simple_skin/simple_skin.gltf");
+  const LoadedMesh ours = load_mesh(file);
+  ASSERT_TRUE(ours.scene.rig.skinned());
+  ASSERT_EQ(ours.scene.rig.mesh_position.size(), ours.mesh.vertex_count());
+  ASSERT_EQ(ours.scene.clips.size(), 1u);
+  const double moved = largest_motion_matching_vtk(file, ours, {0.0, 0.8, 1.7, 2.9, 4.1, 5.5});
   // Not a still figure: the clip moves vertices by a good part of the strip's size.
-  EXPECT_GT(largest_motion, 0.2 * bounding_box(ours.mesh).diagonal());
+  EXPECT_GT(moved, 0.2 * bounding_box(ours.mesh).diagonal());
+}
+
+TEST(SkinningAgainstVtk, AMorphedGltfAgreesWithVtksMorphingAtEveryTime) {
+  // The glTF sample's AnimatedMorphCube: two morph targets whose weights one 4.2 s clip keys.
+  const std::filesystem::path file = test::model_path(
+      "assimp/glTF2/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf");
+  const LoadedMesh ours = load_mesh(file);
+  const Rig& rig = ours.scene.rig;
+  ASSERT_EQ(rig.morphs.size(), 1u);
+  ASSERT_EQ(rig.morphs[0].deltas.size(), 2u);
+  ASSERT_EQ(ours.scene.clips.size(), 1u);
+  ASSERT_EQ(rig.clip_morph_tracks.at(0).size(), 1u);
+  const double moved = largest_motion_matching_vtk(file, ours, {0.0, 0.6, 1.3, 2.1, 2.9, 3.6, 4.2});
+  // The targets move the cube's vertices by a good part of its size.
+  EXPECT_GT(moved, 0.2 * bounding_box(ours.mesh).diagonal());
 }
 
 TEST(SkinningAgainstVtk, TheRestPoseIsWhatVtkSkinsWithoutAClip) {

@@ -32,7 +32,7 @@ Timeline timeline_for_clip(const AnimationClip& clip, Timeline timeline) {
 
 PoseKey pose_key(const SceneContents& scene, const Timeline& timeline, int frame) {
   const std::optional<std::size_t> clip = find_clip(scene, timeline.clip);
-  if (!clip || scene.rig.nodes.empty()) return {};
+  if (!clip || !scene.rig.animates(int(*clip))) return {};
   return {int(*clip), clip_ticks(scene.clips[*clip], timeline, frame)};
 }
 
@@ -63,8 +63,8 @@ std::shared_ptr<const Array<glm::vec3>> ClipPoses::positions(const PoseKey& key)
     cache_.splice(cache_.begin(), cache_, hit);
     return cache_.front().second;
   }
-  auto pose = std::make_shared<const Array<glm::vec3>>(
-      posed_positions(scene_.rig, node_transforms(scene_.rig, key.clip, key.ticks)));
+  auto pose =
+      std::make_shared<const Array<glm::vec3>>(posed_positions(scene_.rig, key.clip, key.ticks));
   ++posed_;
   cache_.emplace_front(key, pose);
   if (cache_.size() > capacity_) cache_.pop_back();

@@ -71,17 +71,57 @@ std::vector<glm::dmat4> node_transforms(const Rig& rig, int clip, double ticks) 
   return world;
 }
 
-Array<glm::vec3> posed_positions(const Rig& rig, const std::vector<glm::dmat4>& to_world) {
+std::vector<std::vector<float>> morph_weights(const Rig& rig, int clip, double ticks) {
+  std::vector<std::vector<float>> weights(rig.morphs.size());
+  for (std::size_t m = 0; m < rig.morphs.size(); ++m)
+    weights[m] = rig.morphs[m].default_weights;
+  if (clip < 0 || std::size_t(clip) >= rig.clip_morph_tracks.size()) return weights;
+  for (const MorphTrack& track : rig.clip_morph_tracks[std::size_t(clip)]) {
+    if (track.morph < 0 || std::size_t(track.morph) >= weights.size()) continue;
+    std::vector<float>& w = weights[std::size_t(track.morph)];
+    w = sample(track.weights, ticks, w,
+               [](const std::vector<float>& a, const std::vector<float>& b, double u) {
+                 std::vector<float> out(std::max(a.size(), b.size()), 0.f);
+                 for (std::size_t t = 0; t < out.size(); ++t) {
+                   const double x = t < a.size() ? a[t] : 0.0, y = t < b.size() ? b[t] : 0.0;
+                   out[t] = float(x + (y - x) * u);
+                 }
+                 return out;
+               });
+  }
+  return weights;
+}
+
+Array<glm::vec3> posed_positions(const Rig& rig, const std::vector<glm::dmat4>& to_world,
+                                 const std::vector<std::vector<float>>& morph_weights) {
+  // The morph targets move the vertices in their meshes' spaces first.
+  const Array<glm::vec3>* base = &rig.mesh_position;
+  Array<glm::vec3> morphed;
+  for (std::size_t m = 0; m < rig.morphs.size(); ++m) {
+    const RigMorph& morph = rig.morphs[m];
+    const std::vector<float>& w =
+        m < morph_weights.size() ? morph_weights[m] : morph.default_weights;
+    for (std::size_t t = 0; t < morph.deltas.size() && t < w.size(); ++t) {
+      if (w[t] == 0.f) continue;
+      if (morphed.empty()) {
+        morphed = rig.mesh_position;
+        base = &morphed;
+      }
+      const Array<glm::vec3>& delta = morph.deltas[t];
+      for (std::size_t i = 0; i < morph.vertices.size(); ++i)
+        morphed[morph.vertices[i]] += w[t] * delta[i];
+    }
+  }
   std::vector<glm::dmat4> skin(rig.bones.size());
   for (std::size_t b = 0; b < rig.bones.size(); ++b)
     skin[b] = to_world[std::size_t(rig.bones[b].node)] * rig.bones[b].offset;
-  const auto n = std::int64_t(rig.mesh_position.size());
+  const auto n = std::int64_t(base->size());
   Array<glm::vec3> out(static_cast<std::size_t>(n));
   // Every vertex on its own: as many threads as the machine has.
 #pragma omp parallel for schedule(static)
   for (std::int64_t v = 0; v < n; ++v) {
     const auto i = std::size_t(v);
-    const glm::dvec4 p(glm::dvec3(rig.mesh_position[i]), 1.0);
+    const glm::dvec4 p(glm::dvec3((*base)[i]), 1.0);
     const std::uint32_t begin = rig.weight_offsets[i], end = rig.weight_offsets[i + 1];
     glm::dvec3 q(0.0);
     if (begin == end) {
@@ -93,6 +133,29 @@ Array<glm::vec3> posed_positions(const Rig& rig, const std::vector<glm::dmat4>& 
     out[i] = glm::vec3(q);
   }
   return out;
+}
+
+bool Rig::animates(int clip) const {
+  if (clip < 0) return false;
+  const auto c = std::size_t(clip);
+  return !nodes.empty() || (c < clip_frames.size() && !clip_frames[c].empty());
+}
+
+Array<glm::vec3> posed_positions(const Rig& rig, int clip, double ticks) {
+  if (clip >= 0 && std::size_t(clip) < rig.clip_frames.size()
+      && !rig.clip_frames[std::size_t(clip)].empty()) {
+    const std::vector<Array<glm::vec3>>& frames = rig.clip_frames[std::size_t(clip)];
+    const double t = std::clamp(ticks, 0.0, double(frames.size() - 1));
+    const auto a = std::size_t(t);
+    const std::size_t b = std::min(a + 1, frames.size() - 1);
+    const auto u = float(t - double(a));
+    if (u == 0.f || a == b) return frames[a];
+    Array<glm::vec3> out(frames[a].size());
+    for (std::size_t v = 0; v < out.size(); ++v)
+      out[v] = frames[a][v] + u * (frames[b][v] - frames[a][v]);
+    return out;
+  }
+  return posed_positions(rig, node_transforms(rig, clip, ticks), morph_weights(rig, clip, ticks));
 }
 
 }  // namespace glint

@@ -14,6 +14,7 @@
 #include "glint/mesh/error.hpp"
 
 #include "mesh_file_parse.hpp"
+#include "mesh_sequence.hpp"
 #include "polygon_triangulation.hpp"
 #include "scene_import.hpp"
 
@@ -151,7 +152,11 @@ LoadedMesh load_mesh_from_bytes(std::string_view bytes, MeshFormat format,
   return loaded;
 }
 
-LoadedMesh load_mesh(const std::filesystem::path& file) {
+namespace {
+
+// The checks before a mesh file is read (it exists, is a file, within the size limit); its
+// format.
+MeshFormat check_mesh_file(const std::filesystem::path& file, std::uintmax_t& size) {
   const std::string name = file.string();
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
@@ -159,21 +164,122 @@ LoadedMesh load_mesh(const std::filesystem::path& file) {
   if (std::filesystem::is_directory(status))
     throw InputError(name, "", "is a folder, not a mesh file");
   const MeshFormat format = mesh_format_for(file);
-  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  size = std::filesystem::file_size(file, ec);
   if (ec) throw InputError(name, "", "cannot read the file size: " + ec.message());
   if (size > kMaxMeshFileBytes)
     throw InputError(name, "",
                      "file is " + std::to_string(size) + " bytes; the limit is "
                          + std::to_string(kMaxMeshFileBytes) + " bytes");
   if (size == 0) throw InputError(name, "", "file is empty");
-  if (detail::is_scene_format(format)) return detail::import_scene(file, format);
+  return format;
+}
+
+Array<char> read_bytes(const std::filesystem::path& file, std::uintmax_t size) {
+  const std::string name = file.string();
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(name, "", std::string("cannot be opened: ") + std::strerror(errno));
   Array<char> bytes(static_cast<std::size_t>(size));
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   if (static_cast<std::uintmax_t>(in.gcount()) != size)
     throw InputError(name, "", "could not read the whole file");
-  return load_mesh_from_bytes(std::string_view(bytes.data(), bytes.size()), format, name);
+  return bytes;
+}
+
+LoadedMesh load_one_file(const std::filesystem::path& file) {
+  std::uintmax_t size = 0;
+  const MeshFormat format = check_mesh_file(file, size);
+  if (detail::is_scene_format(format)) return detail::import_scene(file, format);
+  const Array<char> bytes = read_bytes(file, size);
+  return load_mesh_from_bytes(std::string_view(bytes.data(), bytes.size()), format, file.string());
+}
+
+// A mesh file's vertices and polygons as written (before triangulation, which depends on the
+// positions).
+detail::PolygonSoup read_soup(const std::filesystem::path& file) {
+  std::uintmax_t size = 0;
+  const MeshFormat format = check_mesh_file(file, size);
+  const Array<char> bytes = read_bytes(file, size);
+  detail::PolygonSoup soup;
+  parse_file(std::string_view(bytes.data(), bytes.size()), format, file.string(), soup);
+  return soup;
+}
+
+// Largest baked cache held: frames × vertices × 12 bytes.
+constexpr std::size_t kMaxSequenceBytes = std::size_t{2} << 30;
+
+// A mesh file of a numbered sequence becomes a character with one baked clip, when every frame
+// reads and has the opened frame's triangles; otherwise it stays a still mesh and the report
+// says why.
+void add_sequence(const std::filesystem::path& file, LoadedMesh& loaded) {
+  const detail::MeshSequence sequence = detail::find_mesh_sequence(file);
+  if (sequence.files.size() < 2) return;
+  const std::string opened = file.filename().string();
+  const auto not_a_sequence = [&](const std::string& why) {
+    loaded.report.warnings.push_back("not played as the mesh sequence " + sequence.clip + " ("
+                                     + std::to_string(sequence.files.size()) + " files): " + why);
+  };
+  if (sequence.files.size() * loaded.mesh.vertex_count() * sizeof(glm::vec3) > kMaxSequenceBytes) {
+    not_a_sequence("its frames would take more than 2 GiB");
+    return;
+  }
+  // Every frame must hold the opened frame's polygons, corner for corner; its triangles are the
+  // opened frame's then (a quad's diagonal is chosen once).
+  std::vector<Array<glm::vec3>> frames(sequence.files.size());
+  try {
+    const detail::PolygonSoup mine = read_soup(file);
+    for (std::size_t f = 0; f < sequence.files.size(); ++f) {
+      if (f == sequence.opened) {
+        frames[f] = loaded.mesh.positions;
+        continue;
+      }
+      const std::string frame = sequence.files[f].filename().string();
+      detail::PolygonSoup other = read_soup(sequence.files[f]);
+      if (other.positions.size() != mine.positions.size() || other.offsets != mine.offsets
+          || other.corners != mine.corners) {
+        not_a_sequence(frame + " has " + std::to_string(other.positions.size()) + " vertices and "
+                       + std::to_string(other.polygon_count()) + " faces, " + opened + " "
+                       + std::to_string(mine.positions.size()) + " and "
+                       + std::to_string(mine.polygon_count())
+                       + (other.positions.size() == mine.positions.size()
+                                  && other.polygon_count() == mine.polygon_count()
+                              ? ", joined otherwise"
+                              : ""));
+        return;
+      }
+      for (const glm::vec3& p : other.positions)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+          not_a_sequence(frame + " has a coordinate that is not a finite number");
+          return;
+        }
+      frames[f] = std::move(other.positions);
+    }
+  } catch (const InputError& e) {
+    not_a_sequence(std::filesystem::path(e.file()).filename().string() + ": " + e.detail());
+    return;
+  }
+  AnimationClip clip;
+  clip.name = sequence.clip;
+  clip.duration_ticks = double(frames.size() - 1);
+  clip.ticks_per_second = kSequenceFramesPerSecond;
+  clip.rate_from_file = false;
+  loaded.scene.clips = {clip};
+  loaded.scene.rig.clip_frames = {std::move(frames)};
+  loaded.scene.rig.clip_tracks.resize(1);
+  loaded.scene.rig.clip_morph_tracks.resize(1);
+  loaded.report.warnings.push_back("the mesh sequence " + sequence.files.front().filename().string()
+                                   + " … " + sequence.files.back().filename().string()
+                                   + " plays as clip '" + clip.name + "', "
+                                   + std::to_string(sequence.files.size()) + " frames at "
+                                   + std::to_string(int(kSequenceFramesPerSecond))
+                                   + " frames per second (a cache gives no rate)");
+}
+
+}  // namespace
+
+LoadedMesh load_mesh(const std::filesystem::path& file) {
+  LoadedMesh loaded = load_one_file(file);
+  if (!detail::is_scene_format(loaded.report.format)) add_sequence(file, loaded);
+  return loaded;
 }
 
 void save_mesh(const TriangleMesh& mesh, const std::filesystem::path& file) {

@@ -226,6 +226,7 @@ class Flattener {
       const std::vector<std::vector<BoneWeight>> weights =
           bone_weights(mesh, mesh_name, out.scene.rig);
       std::vector<Index> vertex_of(mesh.mNumVertices, kNoIndex);
+      std::vector<std::pair<Index, unsigned>> new_vertices;  // flattened, the mesh's own
       for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
         const aiFace& face = mesh.mFaces[f];
         if (face.mNumIndices != 3) continue;  // points and lines of a mixed mesh
@@ -240,9 +241,11 @@ class Flattener {
           if (vertex_of[v] == kNoIndex) {
             const std::size_t before = out.mesh.positions.size();
             vertex_of[v] = weld(mesh.mVertices[v], to_world, welded, out.mesh, mesh_name, v);
-            if (out.mesh.positions.size() > before)  // a new vertex: how it moves
+            if (out.mesh.positions.size() > before) {  // a new vertex: how it moves
               add_rig_vertex(out.scene.rig, node_index, mesh.mVertices[v],
                              weights.empty() ? nullptr : &weights[v]);
+              new_vertices.emplace_back(vertex_of[v], v);
+            }
           }
           t[c] = vertex_of[v];
         }
@@ -256,7 +259,41 @@ class Flattener {
         ++part.faces;
       }
       out.scene.parts.push_back(std::move(part));
+      add_morphs(mesh, mesh_name, node_name, new_vertices, out.scene.rig);
     }
+  }
+
+  // The mesh's morph targets, for the vertices it added to the flattened mesh (a vertex welded
+  // to an earlier one moves as that one does). assimp stores each target's positions whole.
+  void add_morphs(const aiMesh& mesh, const std::string& mesh_name, const std::string& node_name,
+                  const std::vector<std::pair<Index, unsigned>>& vertices, Rig& rig) const {
+    if (mesh.mNumAnimMeshes == 0 || !mesh.mAnimMeshes || vertices.empty()) return;
+    RigMorph morph;
+    morph.node = node_name;
+    morph.mesh = mesh_name;
+    for (const auto& [flat, own] : vertices)
+      morph.vertices.push_back(flat);
+    for (unsigned t = 0; t < mesh.mNumAnimMeshes; ++t) {
+      const aiAnimMesh* target = mesh.mAnimMeshes[t];
+      Array<glm::vec3>& delta = morph.deltas.emplace_back(vertices.size(), glm::vec3(0.f));
+      morph.default_weights.push_back(target ? target->mWeight : 0.f);
+      if (!target || !target->mVertices) continue;  // a target of normals only moves nothing
+      if (target->mNumVertices != mesh.mNumVertices)
+        throw InputError(name_, "mesh '" + mesh_name + "' morph target " + std::to_string(t),
+                         "has " + std::to_string(target->mNumVertices) + " vertices, the mesh "
+                             + std::to_string(mesh.mNumVertices));
+      for (std::size_t i = 0; i < vertices.size(); ++i) {
+        const aiVector3D& p = target->mVertices[vertices[i].second];
+        const aiVector3D& q = mesh.mVertices[vertices[i].second];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+          throw InputError(name_,
+                           "mesh '" + mesh_name + "' morph target " + std::to_string(t) + " vertex "
+                               + std::to_string(vertices[i].second),
+                           "a coordinate is not a finite number");
+        delta[i] = glm::vec3(p.x - q.x, p.y - q.y, p.z - q.z);
+      }
+    }
+    rig.morphs.push_back(std::move(morph));
   }
 
   static void add_rig_vertex(Rig& rig, int node, const aiVector3D& p,
@@ -330,6 +367,7 @@ class Flattener {
       clip.morph_channels = animation->mNumMorphMeshChannels;
       s.clips.push_back(std::move(clip));
       s.rig.clip_tracks.push_back(tracks_of(*animation));
+      s.rig.clip_morph_tracks.push_back(morph_tracks_of(*animation, s.rig));
     }
     LoadReport& r = out.report;
     r.polygons_read = triangles_read_;
@@ -346,6 +384,33 @@ class Flattener {
         r.warnings.push_back("clip '" + clip.name + "' gives no frame rate; "
                              + std::to_string(int(kDefaultTicksPerSecond))
                              + " frames per second assumed");
+  }
+
+  // The morph weights a clip keys, each channel naming the node (or the mesh) of a morph; a
+  // channel naming none is left out.
+  static std::vector<MorphTrack> morph_tracks_of(const aiAnimation& animation, const Rig& rig) {
+    std::vector<MorphTrack> tracks;
+    for (unsigned c = 0; c < animation.mNumMorphMeshChannels; ++c) {
+      const aiMeshMorphAnim* channel = animation.mMorphMeshChannels[c];
+      if (!channel) continue;
+      const std::string name(channel->mName.C_Str());
+      for (std::size_t m = 0; m < rig.morphs.size(); ++m) {
+        if (rig.morphs[m].node != name && rig.morphs[m].mesh != name) continue;
+        MorphTrack t;
+        t.morph = int(m);
+        const std::size_t targets = rig.morphs[m].deltas.size();
+        for (unsigned k = 0; k < channel->mNumKeys; ++k) {
+          const aiMeshMorphKey& key = channel->mKeys[k];
+          std::vector<float> weights(targets, 0.f);
+          for (unsigned i = 0; i < key.mNumValuesAndWeights; ++i)
+            if (key.mValues[i] < targets && std::isfinite(key.mWeights[i]))
+              weights[key.mValues[i]] = float(key.mWeights[i]);
+          t.weights.push_back({key.mTime, std::move(weights)});
+        }
+        tracks.push_back(std::move(t));
+      }
+    }
+    return tracks;
   }
 
   // The keys of the nodes a clip moves; a channel naming no node is left out.

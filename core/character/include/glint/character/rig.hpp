@@ -5,7 +5,8 @@
 // mesh: a skinned one by linear blend skinning, Σ w_b · G(node_b) · O_b · p, with O_b the
 // bone's offset (inverse bind) matrix and p the vertex in its mesh's space; any other by its
 // node's transform, G(node) · p. With no clip (or at the rest transforms) every vertex is where
-// the flattened mesh has it.
+// the flattened mesh has it. Morph targets move p first, in its mesh's space:
+// p = p₀ + Σ_t w_t · (p_t − p₀), the weights keyed per clip (or the file's defaults).
 
 #include <cstdint>
 #include <string>
@@ -53,6 +54,23 @@ struct NodeTrack {
   friend bool operator==(const NodeTrack&, const NodeTrack&) = default;
 };
 
+// One placed mesh's morph targets: the flattened vertices they move and, per target, each one's
+// offset (target − base) in the mesh's space.
+struct RigMorph {
+  std::string node, mesh;                // what places it and what it is (clips name either)
+  std::vector<float> default_weights;    // per target, when no clip keys them
+  Array<std::uint32_t> vertices;         // flattened vertices
+  std::vector<Array<glm::vec3>> deltas;  // [target][entry of `vertices`]
+  friend bool operator==(const RigMorph&, const RigMorph&) = default;
+};
+
+// One morph's weights keyed in one clip (a weight per target at each key).
+struct MorphTrack {
+  int morph = -1;
+  std::vector<TimedKey<std::vector<float>>> weights;
+  friend bool operator==(const MorphTrack&, const MorphTrack&) = default;
+};
+
 struct Rig {
   std::vector<RigNode> nodes;
   std::vector<RigBone> bones;
@@ -64,6 +82,14 @@ struct Rig {
   Array<BoneWeight> weights;
   // Per clip (the order of SceneContents::clips): the tracks of the nodes it moves.
   std::vector<std::vector<NodeTrack>> clip_tracks;
+  std::vector<RigMorph> morphs;
+  std::vector<std::vector<MorphTrack>> clip_morph_tracks;  // per clip, like clip_tracks
+  // A baked clip (a numbered mesh sequence): every vertex's position on each tick 0, 1, …,
+  // blended linearly between ticks. Per clip; empty for clips of keys.
+  std::vector<std::vector<Array<glm::vec3>>> clip_frames;
+
+  // Whether clip `clip` moves anything (keys on nodes or morphs, or baked frames).
+  bool animates(int clip) const;
 
   bool skinned() const { return !bones.empty(); }
   friend bool operator==(const Rig&, const Rig&) = default;
@@ -74,8 +100,16 @@ struct Rig {
 // end key holds.
 std::vector<glm::dmat4> node_transforms(const Rig& rig, int clip, double ticks);
 
-// The flattened mesh's vertex positions for the node transforms of node_transforms(); vertices
-// are posed in parallel.
-Array<glm::vec3> posed_positions(const Rig& rig, const std::vector<glm::dmat4>& to_world);
+// Every morph's weights at `ticks` of clip `clip` (−1: the defaults), interpolated linearly.
+std::vector<std::vector<float>> morph_weights(const Rig& rig, int clip, double ticks);
+
+// The flattened mesh's vertex positions for the node transforms of node_transforms() and the
+// morph weights of morph_weights() (none: the defaults); vertices are posed in parallel.
+Array<glm::vec3> posed_positions(const Rig& rig, const std::vector<glm::dmat4>& to_world,
+                                 const std::vector<std::vector<float>>& morph_weights = {});
+
+// The pose at `ticks` of clip `clip` (−1: the rest pose): its baked frames, or its keys through
+// node_transforms(), morph_weights() and skinning.
+Array<glm::vec3> posed_positions(const Rig& rig, int clip, double ticks);
 
 }  // namespace glint

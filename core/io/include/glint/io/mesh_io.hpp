@@ -44,7 +44,11 @@ struct LoadedMesh {
 // Largest file the loader accepts; bigger files are refused before anything is read.
 inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{4} << 30;
 
+// A mesh file of a numbered sequence (walk_0001.obj, walk_0002.obj, …) with one mesh in every
+// file comes with its frames as one baked clip named for the sequence, one file a frame at
+// kSequenceFramesPerSecond.
 LoadedMesh load_mesh(const std::filesystem::path& file);
+inline constexpr double kSequenceFramesPerSecond = 24.0;
 // The same for bytes already in memory; `name` is used in error messages.
 LoadedMesh load_mesh_from_bytes(std::string_view bytes, MeshFormat format, const std::string& name);
 
