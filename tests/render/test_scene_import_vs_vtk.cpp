@@ -61,14 +61,15 @@ struct VtkScene {
 };
 
 // The scene as vtkGLTFReader gives it; with `seconds`, posed at that time of animation 0.
-VtkScene read_with_vtk(const std::filesystem::path& file, std::optional<double> seconds = {}) {
+VtkScene read_with_vtk(const std::filesystem::path& file, std::optional<double> seconds = {},
+                       int animation = 0) {
   vtkNew<vtkGLTFReader> reader;
   reader->SetFileName(file.string().c_str());
   if (seconds) {
     reader->SetFrameRate(60);
     reader->ApplyDeformationsToGeometryOn();
     reader->UpdateInformation();
-    reader->EnableAnimation(0);
+    reader->EnableAnimation(vtkIdType(animation));
     reader->UpdateTimeStep(*seconds);
   } else {
     reader->Update();
@@ -154,19 +155,19 @@ TEST(SceneImportAgainstVtk, AMultiNodeGltfFlattensToTheSameWorldGeometry) {
   EXPECT_GE(double(matched), 0.999 * double(ours.mesh.face_count()));
 }
 
-// Our pose of `file`'s first clip against VTK's at each of `times` (seconds): every vertex of
+// Our pose of `file`'s clip `clip` against VTK's at each of `times` (seconds): every vertex of
 // ours near one of theirs and back, within 1e-4 of the diagonal. Returns how far the clip moved
 // a vertex from the mesh as loaded, at most.
 double largest_motion_matching_vtk(const std::filesystem::path& file, const LoadedMesh& ours,
-                                   std::initializer_list<double> times) {
+                                   std::initializer_list<double> times, int clip = 0) {
   const Rig& rig = ours.scene.rig;
-  const double rate = ours.scene.clips.at(0).ticks_per_second;
+  const double rate = ours.scene.clips.at(std::size_t(clip)).ticks_per_second;
   const double tolerance = 1e-4 * bounding_box(ours.mesh).diagonal();
   double largest_motion = 0;
   for (const double seconds : times) {
     SCOPED_TRACE(seconds);
-    const Array<glm::vec3> posed = posed_positions(rig, 0, seconds * rate);
-    const VtkScene theirs = read_with_vtk(file, seconds);
+    const Array<glm::vec3> posed = posed_positions(rig, clip, seconds * rate);
+    const VtkScene theirs = read_with_vtk(file, seconds, clip);
     EXPECT_FALSE(theirs.points.empty());
     PointGrid their_points{tolerance, {}}, our_points{tolerance, {}};
     for (const glm::dvec3& p : theirs.points)
@@ -194,6 +195,23 @@ TEST(SkinningAgainstVtk, APosedGltfAgreesWithVtksSkinningAtEveryTime) {
   const double moved = largest_motion_matching_vtk(file, ours, {0.0, 0.8, 1.7, 2.9, 4.1, 5.5});
   // Not a still figure: the clip moves vertices by a good part of the strip's size.
   EXPECT_GT(moved, 0.2 * bounding_box(ours.mesh).diagonal());
+}
+
+TEST(SkinningAgainstVtk, TheRiggedFigureAgreesWithVtkInEveryClip) {
+  // Qt 3D's copy of the Khronos RiggedFigure: 370 vertices skinned to 19 joints; 19 clips of
+  // 1.25 s, each turning one joint.
+  const std::filesystem::path file = test::model_path("qt3d/RiggedFigure/RiggedFigure.gltf");
+  const LoadedMesh ours = load_mesh(file);
+  ASSERT_TRUE(ours.scene.rig.skinned());
+  EXPECT_EQ(ours.scene.bones.size(), 19u);
+  ASSERT_EQ(ours.scene.clips.size(), 19u);
+  double moved = 0;
+  for (int clip = 0; clip < 19; ++clip) {
+    SCOPED_TRACE(clip);
+    EXPECT_NEAR(ours.scene.clips[std::size_t(clip)].duration_seconds(), 1.25, 1e-6);
+    moved = std::max(moved, largest_motion_matching_vtk(file, ours, {0.0, 0.4, 0.9, 1.25}, clip));
+  }
+  EXPECT_GT(moved, 0.05 * bounding_box(ours.mesh).diagonal());
 }
 
 TEST(SkinningAgainstVtk, AMorphedGltfAgreesWithVtksMorphingAtEveryTime) {
