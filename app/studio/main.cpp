@@ -69,7 +69,9 @@ int main(int argc, char** argv) {
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addPositionalArgument(
-      "MESH", "A character (OBJ, OFF, PLY, STL) or a highlight document (*.glint.json).");
+      "MESH",
+      "A mesh (OBJ, OFF, PLY, STL), a character (glTF, GLB, FBX, DAE, B3D), a numbered mesh "
+      "sequence (walk_0001.obj) or a highlight document (*.glint.json).");
   const QCommandLineOption sidecar({"s", "sidecar"},
                                    "Read and save the highlight document at FILE.", "FILE");
   const QCommandLineOption screenshot(

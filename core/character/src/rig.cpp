@@ -5,6 +5,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
+#include "glint/mesh/parallel.hpp"
+
 namespace glint {
 
 namespace {
@@ -118,7 +120,7 @@ Array<glm::vec3> posed_positions(const Rig& rig, const std::vector<glm::dmat4>& 
   const auto n = std::int64_t(base->size());
   Array<glm::vec3> out(static_cast<std::size_t>(n));
   // Every vertex on its own: as many threads as the machine has.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::int64_t v = 0; v < n; ++v) {
     const auto i = std::size_t(v);
     const glm::dvec4 p(glm::dvec3((*base)[i]), 1.0);

@@ -5,6 +5,7 @@
 
 #include "glint/highlights/anjyo.hpp"
 #include "glint/mesh/curvature.hpp"
+#include "glint/mesh/parallel.hpp"
 
 namespace glint {
 
@@ -31,7 +32,7 @@ Array<glm::vec3> weighted_principal_directions(const CurvatureField& curvature,
   const std::size_t n = curvature.principal.size();
   Array<glm::vec3> directions(n);
   const auto nv = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nv > kParallelFrom)
   for (std::ptrdiff_t v = 0; v < nv; ++v) {
     const PrincipalCurvature& p = curvature.principal[v];
     directions[v] =
@@ -49,7 +50,7 @@ Array<glm::vec3> smooth_directions(const MeshTopology& topology, const Array<glm
     current[v] = direction_tensor(directions[v]);
   const auto nv = static_cast<std::ptrdiff_t>(n);
   for (int it = 0; it < iterations; ++it) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nv > kParallelFrom)
     for (std::ptrdiff_t v = 0; v < nv; ++v) {
       SymmetricTensor sum = current[v];
       for (Index k = topology.vertex_offsets[v]; k < topology.vertex_offsets[v + 1]; ++k)
@@ -60,7 +61,7 @@ Array<glm::vec3> smooth_directions(const MeshTopology& topology, const Array<glm
     current.swap(next);
   }
   Array<glm::vec3> smoothed(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nv > kParallelFrom)
   for (std::ptrdiff_t v = 0; v < nv; ++v) {
     const PrincipalCurvature p = principal_curvature(current[v], normals[v]);
     smoothed[v] = std::sqrt(std::max(0.f, p.kmax - p.kmin)) * p.emin;

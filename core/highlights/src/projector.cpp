@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "glint/mesh/parallel.hpp"
+
 namespace glint {
 
 namespace {
@@ -99,7 +101,7 @@ void projective_texcoords(const ProjectorFrame& frame, const Array<glm::vec3>& p
   uv.resize(positions.size());
   covered.resize(positions.size());
   const auto n = static_cast<std::ptrdiff_t>(positions.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     uv[i] = projective_texcoord(frame, positions[i]);
     covered[i] = projector_covers(frame, positions[i], normals[i]) ? 1 : 0;

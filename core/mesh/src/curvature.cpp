@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/mesh/error.hpp"
+#include "glint/mesh/parallel.hpp"
 
 #include "morton_order.hpp"
 
@@ -93,7 +94,7 @@ void edge_terms(const TriangleMesh& mesh, const MeshTopology& topo,
                 const Array<glm::vec3>& face_normals, bool signed_angles, Array<EdgeTerm>& terms) {
   terms.resize(topo.edges.size());
   const auto ne = static_cast<std::ptrdiff_t>(topo.edges.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ne > kParallelFrom)
   for (std::ptrdiff_t e = 0; e < ne; ++e)
     terms[e] = edge_term(mesh, topo, face_normals, std::size_t(e), signed_angles);
 }
@@ -263,7 +264,7 @@ void for_chunks(std::size_t count, const Progress& progress, Work&& work) {
   const auto chunks = static_cast<std::ptrdiff_t>((count + kChunk - 1) / kChunk);
   std::atomic<std::size_t> done{0};
   std::atomic<bool> cancelled{false};
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (std::ptrdiff_t(count) > kParallelFrom)
   for (std::ptrdiff_t chunk = 0; chunk < chunks; ++chunk) {
     if (cancelled.load(std::memory_order_relaxed)) continue;
     const std::size_t first = std::size_t(chunk) * kChunk, last = std::min(count, first + kChunk);

@@ -7,6 +7,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "glint/mesh/parallel.hpp"
+
 #include "morton_order.hpp"
 
 namespace glint {
@@ -86,7 +88,7 @@ void update_cluster_bounds(FaceClusters& fc, const TriangleMesh& mesh,
   // Cluster by cluster, its faces' corners are gathered once (the vertex normals and positions
   // lie scattered in memory); the cluster's bounds and its groups' are read from the copy.
   const auto nc = static_cast<std::ptrdiff_t>(fc.clusters.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nc * std::ptrdiff_t(kFacesPerCluster) > kParallelFrom)
   for (std::ptrdiff_t c = 0; c < nc; ++c) {
     FaceCluster& cluster = fc.clusters[c];
     glm::vec3 normals[3 * kFacesPerCluster], corners[3 * kFacesPerCluster];

@@ -4,12 +4,14 @@
 
 #include <glm/geometric.hpp>
 
+#include "glint/mesh/parallel.hpp"
+
 namespace glint {
 
 void compute_face_normals(const TriangleMesh& mesh, Array<glm::vec3>& normals) {
   normals.resize(mesh.face_count());
   const auto n = static_cast<std::ptrdiff_t>(mesh.face_count());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::ptrdiff_t f = 0; f < n; ++f) {
     const glm::uvec3& t = mesh.triangles[f];
     const glm::vec3 c = glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
@@ -37,14 +39,14 @@ void compute_vertex_normals(const TriangleMesh& mesh, const MeshTopology& topolo
   Array<glm::vec3>& angles = kept_angles;     // as workers would see their own copy
   angles.resize(mesh.face_count());
   const auto nf = static_cast<std::ptrdiff_t>(mesh.face_count());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nf > kParallelFrom)
   for (std::ptrdiff_t f = 0; f < nf; ++f) {
     const glm::uvec3& t = mesh.triangles[f];
     const glm::vec3 &a = mesh.positions[t.x], &b = mesh.positions[t.y], &c = mesh.positions[t.z];
     angles[f] = {corner_angle(a, b, c), corner_angle(b, c, a), corner_angle(c, a, b)};
   }
   const auto nv = static_cast<std::ptrdiff_t>(mesh.vertex_count());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nv > kParallelFrom)
   for (std::ptrdiff_t v = 0; v < nv; ++v) {
     glm::vec3 sum(0.f);
     for (Index i = topology.vertex_face_offsets[v]; i < topology.vertex_face_offsets[v + 1]; ++i) {
