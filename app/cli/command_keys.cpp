@@ -220,8 +220,8 @@ int run_stability(const Tokens& tokens, std::ostream& out) {
   const std::unique_ptr<ShotSolver> solver = make_shot_solver(shot);
   struct Worst {
     int found = 0;
-    double degrees = 0, sizes = 0;
-    int degrees_at = 0, sizes_at = 0;
+    double degrees = 0, sizes = 0, slide = 0;
+    int degrees_at = 0, sizes_at = 0, slide_at = 0;
     Json jumps = Json::array(), lost = Json::array();
     std::optional<ProjectorFrame> previous;
   };
@@ -244,6 +244,9 @@ int run_stability(const Tokens& tokens, std::ostream& out) {
                              / double(std::max(w.previous->size.x, w.previous->size.y));
         if (degrees > w.degrees) std::tie(w.degrees, w.degrees_at) = std::pair(degrees, f);
         if (sizes > w.sizes) std::tie(w.sizes, w.sizes_at) = std::pair(sizes, f);
+        const double slide =
+            layers[i].slide / double(std::max(w.previous->size.x, w.previous->size.y));
+        if (slide > w.slide) std::tie(w.slide, w.slide_at) = std::pair(slide, f);
       }
       w.previous = s.frame;
     }
@@ -259,6 +262,8 @@ int run_stability(const Tokens& tokens, std::ostream& out) {
       j["largest_rotation_at"] = w.degrees_at;
       j["largest_translation_sizes"] = w.sizes;
       j["largest_translation_at"] = w.sizes_at;
+      j["largest_slide_sizes"] = w.slide;
+      j["largest_slide_at"] = w.slide_at;
       j["jumps"] = w.jumps;
       j["lost"] = w.lost;
     }

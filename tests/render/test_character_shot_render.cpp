@@ -121,6 +121,8 @@ TEST(CharacterShotRender, TheBakedTrackFollowsTheSwordWithoutAJump) {
   // the rest pose's diagonal), and is still no jump: the star stayed on its point of the Sword.
   EXPECT_GT(layer["largest_translation_sizes"].get<double>(), 5.0);
   EXPECT_EQ(layer["largest_translation_at"], 14);
+  // Over the Sword's surface it never slid: the same pole, lit the same way, on every frame.
+  EXPECT_LT(layer["largest_slide_sizes"].get<double>(), 0.01);
 }
 
 }  // namespace

@@ -170,6 +170,7 @@ TrackedFrame ShotSolver::step(const HighlightDocument& document, int frame,
                          SurfacePoint{m.face, float(m.alpha), float(m.beta)})
             .value_or(m.position);
     const double moved = glm::length(t.solved.maximum.position - carried_to);
+    t.slide = moved;
     t.jumped = at.layers[i].anchor_mode == AnchorMode::Maximum
                && moved > 0.5 * double(std::max(size.x, size.y));
   }

@@ -39,6 +39,10 @@ namespace glint {
 struct TrackedLayer {
   SolvedLayer solved;   // automatic and final frames as tracked
   bool jumped = false;  // the maximum moved to another place since the last frame it was found
+  // How far the maximum slid over the surface since that frame: from where the previous
+  // maximum's surface point is now (on a character the skin carries it; the motion of the body
+  // itself is not counted). 0 on the first frame it is found.
+  double slide = 0;
   // Not found on this frame: what it showed the last time it was, which the next frame follows.
   std::optional<SolvedLayer> last_found;
 };
