@@ -18,13 +18,19 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "glint/character/clip_poses.hpp"
 #include "glint/highlights/maximal_intensity.hpp"
 #include "glint/highlights/projector.hpp"
+#include "glint/io/mesh_io.hpp"
 #include "glint/io/mesh_report.hpp"
+#include "glint/mesh/elapsed.hpp"
+#include "glint/render/camera_navigation.hpp"
 #include "glint/render/camera_setup.hpp"
 #include "glint/render/highlight_textures.hpp"
 #include "glint/render/offscreen_window.hpp"
+#include "glint/render/shot_scene.hpp"
 #include "glint/render/toon_renderer.hpp"
+#include "glint/shot/document_at_frame.hpp"
 
 #include "bench_models.hpp"
 #include "bench_vtk.hpp"
@@ -151,6 +157,61 @@ void BM_SilhouetteVtk(benchmark::State& state) {
   }
   state.counters["edges"] = double(filter->GetOutput()->GetNumberOfLines());
 }
+
+// Playing a skinned clip as Studio draws it, at 1280×720: the Irrlicht ninja (1007 triangles,
+// 21 bones) through its clip at 24 frames/s, one projected layer over the whole body. Each
+// iteration is the next frame: the shot solved on its pose (skinning, normals, clusters,
+// curvature, the tracked search: ShotScene::prepare), the pose handed to the renderer
+// (positions, normals, directions, silhouettes: update_pose) and the frame drawn. The counters
+// split the time per frame.
+void BM_PlayNinja(benchmark::State& state) {
+  static const LoadedMesh ninja =
+      load_mesh(std::filesystem::path(GLINT_MODELS_DIR) / "irrlicht/ninja.b3d");
+  Surface surface(ninja.mesh);
+  OffscreenWindow window(kWidth, kHeight, "the render benchmarks");
+  ToonRenderer scene;
+  scene.set_surface(surface, surface.curvature({}));
+  ShotScene shot(surface, ninja.scene);
+  HighlightDocument d;
+  d.light = Light::directional({0.4f, 0.6f, 1.f});
+  d.camera.position = {0, 5, 30};
+  d.camera.focal_point = {0, 5, 0};
+  d.camera.parallel_scale = 6;
+  d.timeline = timeline_for_clip(ninja.scene.clips.at(0), Timeline{});
+  d.layers.resize(1);
+  d.layers[0].id = 1;
+  const Image star = make_builtin_texture("star");
+  const TextureLookup lookup = [&](const std::string&) { return TextureRef{&star, 0}; };
+  apply_camera_state(scene.camera(), d.camera);
+  scene.set_light(d.light);
+  window.add_renderer(scene.renderer());
+  window.window()->Render();  // shaders compile on the first frame
+  int frame = d.timeline.first;
+  double solve_ms = 0, upload_ms = 0, render_ms = 0;
+  HighlightDocument at;
+  for (auto _ : state) {
+    frame = frame >= d.timeline.last ? d.timeline.first : frame + 1;
+    auto t = std::chrono::steady_clock::now();
+    at = document_at_frame(d, frame);
+    const ShotScene::Frame& f = shot.prepare(d, at, frame, at.camera, viewer_of(at.camera), lookup);
+    solve_ms += ms_since(t);
+    t = std::chrono::steady_clock::now();
+    scene.update_pose(surface.curvature({}));
+    scene.set_layers(f.layers.layers);
+    upload_ms += ms_since(t);
+    t = std::chrono::steady_clock::now();
+    window.window()->Render();
+    window.window()->WaitForCompletion();
+    render_ms += ms_since(t);
+  }
+  const double n = double(state.iterations());
+  state.counters["pose_and_solve_ms"] = solve_ms / n;
+  state.counters["upload_ms"] = upload_ms / n;
+  state.counters["render_ms"] = render_ms / n;
+  state.counters["faces"] = double(surface.mesh().face_count());
+}
+
+BENCHMARK(BM_PlayNinja)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 BENCHMARK(BM_FrameGlint)
     ->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3}})
