@@ -90,10 +90,11 @@ void BM_PoseCharacter(benchmark::State& state) {
 BENCHMARK(BM_PoseCharacter)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // The whole per-pose update a shot makes on each frame of a clip: skinning, face and vertex
-// normals, the face clusters' cones, the curvature on the rest pose's neighbourhoods, and one
-// projected layer's search and projector frame (a new solver, as ShotSolver makes per pose).
-// Counters give the share of each step, in ms per pose. The neighbourhoods are found once,
-// before the timed loop (their size is the `stencil_MB` counter).
+// normals, the face clusters' cones, and one projected layer's search and projector frame on
+// the curvature of the rest pose's neighbourhoods (CurvatureStencil, found once before the
+// loop), evaluated where the search reads it (a new solver, as ShotSolver makes per pose).
+// Then the rest of the curvature field, which a view drawing halfway-vector layers needs.
+// Counters give each step in ms per pose; `update_ms` is the shot's update (all but the last).
 void BM_PoseUpdate(benchmark::State& state) {
   const TriangleMesh& mesh = mesh_for(state.range(0));
   const Rig rig = synthetic_rig(mesh);
@@ -107,7 +108,7 @@ void BM_PoseUpdate(benchmark::State& state) {
   const BoundingBox box = bounding_box(mesh);
   const glm::vec3 centre = 0.5f * (box.min + box.max);
   const Viewer viewer = Viewer::perspective(centre + glm::vec3(0, 0, 2 * box.diagonal()));
-  double ticks = 0, skin_ms = 0, normals_ms = 0, curvature_ms = 0, solve_ms = 0;
+  double ticks = 0, skin_ms = 0, normals_ms = 0, solve_ms = 0, full_ms = 0;
   std::size_t found = 0;
   for (auto _ : state) {
     ticks = std::fmod(ticks + 1.7, 100.0);
@@ -118,18 +119,19 @@ void BM_PoseUpdate(benchmark::State& state) {
     surface.set_positions(std::move(positions));  // face and vertex normals, cluster cones
     normals_ms += ms_since(t);
     t = std::chrono::steady_clock::now();
-    const CurvatureField& curvature = surface.curvature({});
-    curvature_ms += ms_since(t);
-    t = std::chrono::steady_clock::now();
-    HighlightSolver solver(surface, curvature);
+    HighlightSolver solver(surface, surface.curvature_on_demand({}));
     found += solver.solve(document, viewer)[0].found ? 1 : 0;
     solve_ms += ms_since(t);
+    t = std::chrono::steady_clock::now();
+    surface.curvature({});  // completes the field
+    full_ms += ms_since(t);
   }
   const double n = double(state.iterations());
   state.counters["skin_ms"] = skin_ms / n;
   state.counters["normals_clusters_ms"] = normals_ms / n;
-  state.counters["curvature_ms"] = curvature_ms / n;
   state.counters["solve_ms"] = solve_ms / n;
+  state.counters["update_ms"] = (skin_ms + normals_ms + solve_ms) / n;
+  state.counters["rest_of_curvature_ms"] = full_ms / n;
   state.counters["found"] = double(found) / n;
   state.counters["faces"] = double(mesh.face_count());
   CurvatureStencil stencil = build_curvature_stencil(

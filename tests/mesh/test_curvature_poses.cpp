@@ -173,3 +173,50 @@ TEST(CurvaturePoses, TheRestPoseComesBackExactly) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+TEST(CurvaturePoses, OnDemandGivesTheWholeFieldsBitsWhereverItIsRead) {
+  const double R = 0.5;
+  CurvatureOptions o;
+  o.radius = 0.12;
+  Surface lazy(make_sheet(std::numbers::pi * R, 2.0, 48, 80)),
+      eager(make_sheet(std::numbers::pi * R, 2.0, 48, 80));
+  lazy.curvature(o);
+  eager.curvature(o);
+  const Array<glm::vec3> pose = rolled(lazy.mesh().positions, R);
+  lazy.set_positions(pose);
+  eager.set_positions(pose);
+  const CurvatureField& whole = eager.curvature(o);
+  const CurvatureField& some = lazy.curvature_on_demand(o);
+  ASSERT_TRUE(some.on_demand) << "a pose's field is evaluated where it is read";
+  for (Index v = 0; v < Index(pose.size()); v += 97) {
+    ASSERT_EQ(some.at(v).kmax, whole.principal[v].kmax) << v;
+    ASSERT_EQ(some.at(v).emin, whole.principal[v].emin) << v;
+  }
+  // Interpolated at a point, as the projector reads it.
+  const PrincipalCurvature a =
+      principal_curvature_at(some, lazy.mesh(), lazy.vertex_normals(), 1234, 0.2, 0.3);
+  const PrincipalCurvature b =
+      principal_curvature_at(whole, eager.mesh(), eager.vertex_normals(), 1234, 0.2, 0.3);
+  EXPECT_EQ(a.kmax, b.kmax);
+  EXPECT_EQ(a.emin, b.emin);
+  // A copy is complete; so is the field curvature() gives, the same object, to the bit.
+  const CurvatureField copy = some;
+  EXPECT_FALSE(copy.on_demand);
+  const CurvatureField& completed = lazy.curvature(o);
+  EXPECT_EQ(&completed, &some);
+  EXPECT_FALSE(completed.on_demand);
+  for (std::size_t v = 0; v < pose.size(); ++v) {
+    ASSERT_EQ(completed.principal[v].kmax, whole.principal[v].kmax) << v;
+    ASSERT_EQ(completed.principal[v].kmin, whole.principal[v].kmin) << v;
+    ASSERT_EQ(copy.principal[v].kmin, whole.principal[v].kmin) << v;
+  }
+  // On the rest pose there is nothing to wait for: the field is whole.
+  Surface still(test::make_icosphere(3, 1.0));
+  EXPECT_FALSE(still.curvature_on_demand(o).on_demand);
+}
+
+}  // namespace
+}  // namespace glint

@@ -29,6 +29,7 @@ double principal_direction_confidence(float kmin, float kmax, double length_scal
 
 Array<glm::vec3> weighted_principal_directions(const CurvatureField& curvature,
                                                double length_scale) {
+  curvature.complete();  // every vertex is read
   const std::size_t n = curvature.principal.size();
   Array<glm::vec3> directions(n);
   const auto nv = static_cast<std::ptrdiff_t>(n);

@@ -351,6 +351,9 @@ CurvatureStencil build_curvature_stencil(const Array<glm::vec3>& positions,
       counts.push_back(Index(entries.size() - before));
     }
   });
+  stencil.position.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i)
+    stencil.position[stencil.order[i]] = Index(i);
   stencil.offsets.reserve(nv + 1);
   stencil.offsets.push_back(0);
   std::size_t total = 0;
@@ -375,6 +378,7 @@ void evaluate_curvature(const CurvatureStencil& stencil, const TriangleMesh& mes
     throw std::invalid_argument("the curvature stencil belongs to another mesh");
   field.options = stencil.options;
   field.radius = stencil.radius;
+  field.on_demand.reset();
   // The calling thread's, kept from pose to pose for its pages. (Named through a reference:
   // inside the parallel loop the thread_local's own name would mean each worker's copy.)
   thread_local Array<EdgeTerm> kept_edges;
@@ -394,6 +398,82 @@ void evaluate_curvature(const CurvatureStencil& stencil, const TriangleMesh& mes
   });
 }
 
+namespace detail {
+
+struct OnDemandCurvature {
+  const CurvatureStencil& stencil;
+  const TriangleMesh& mesh;
+  const MeshTopology& topology;
+  const Array<glm::vec3>& face_normals;
+  const Array<glm::vec3>& vertex_normals;
+  Array<std::uint8_t> done;  // per vertex
+};
+
+}  // namespace detail
+
+CurvatureField curvature_on_demand(const CurvatureStencil& stencil, const TriangleMesh& mesh,
+                                   const MeshTopology& topology,
+                                   const Array<glm::vec3>& face_normals,
+                                   const Array<glm::vec3>& vertex_normals,
+                                   Array<PrincipalCurvature> storage) {
+  const std::size_t nv = mesh.vertex_count();
+  if (stencil.order.size() != nv || stencil.position.size() != nv)
+    throw std::invalid_argument("the curvature stencil belongs to another mesh");
+  CurvatureField field;
+  field.options = stencil.options;
+  field.radius = stencil.radius;
+  field.principal = std::move(storage);
+  field.principal.resize(nv);
+  field.on_demand = std::make_shared<detail::OnDemandCurvature>(detail::OnDemandCurvature{
+      stencil, mesh, topology, face_normals, vertex_normals, Array<std::uint8_t>(nv, 0)});
+  return field;
+}
+
+const PrincipalCurvature& CurvatureField::at(Index v) const {
+  if (on_demand && !on_demand->done[v]) {
+    const detail::OnDemandCurvature& d = *on_demand;
+    const Index i = d.stencil.position[v];
+    TensorSums sums;
+    // The edge terms the whole field computes once, here for this ball's edges: the same bits.
+    for (Index k = d.stencil.offsets[i]; k < d.stencil.offsets[i + 1]; ++k) {
+      const CurvatureStencil::Entry& entry = d.stencil.entries[k];
+      sums.add(edge_term(d.mesh, d.topology, d.face_normals, entry.edge, options.signed_angles),
+               entry.share);
+    }
+    principal[v] = principal_curvature(sums.tensor(), d.vertex_normals[v]);
+    on_demand->done[v] = 1;
+  }
+  return principal[v];
+}
+
+void CurvatureField::complete() const {
+  if (!on_demand) return;
+  const detail::OnDemandCurvature& d = *on_demand;
+  CurvatureField whole;
+  whole.principal = std::move(principal);
+  // Vertices already evaluated come out the same.
+  evaluate_curvature(d.stencil, d.mesh, d.topology, d.face_normals, d.vertex_normals, whole);
+  principal = std::move(whole.principal);
+  on_demand.reset();
+}
+
+CurvatureField::CurvatureField(const CurvatureField& other)
+    : options(other.options), radius(other.radius) {
+  other.complete();
+  principal = other.principal;
+}
+
+CurvatureField& CurvatureField::operator=(const CurvatureField& other) {
+  if (this != &other) {
+    other.complete();
+    options = other.options;
+    radius = other.radius;
+    principal = other.principal;
+    on_demand.reset();
+  }
+  return *this;
+}
+
 PrincipalCurvature principal_curvature_at(const CurvatureField& field, const TriangleMesh& mesh,
                                           const Array<glm::vec3>& vertex_normals, Index face,
                                           double alpha, double beta) {
@@ -402,7 +482,7 @@ PrincipalCurvature principal_curvature_at(const CurvatureField& field, const Tri
   SymmetricTensor s;
   glm::vec3 n(0.f);
   for (int k = 0; k < 3; ++k) {
-    const SymmetricTensor q = tangent_tensor(field.principal[t[k]]);
+    const SymmetricTensor q = tangent_tensor(field.at(t[k]));
     s.xx += w[k] * q.xx;
     s.xy += w[k] * q.xy;
     s.xz += w[k] * q.xz;

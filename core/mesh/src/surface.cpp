@@ -44,28 +44,45 @@ const Array<glm::vec3>& Surface::vertex_normals() const {
   return *vertex_normals_;
 }
 
+Surface::PoseCurvature& Surface::pose_curvature(const CurvatureOptions& options) const {
+  for (PoseCurvature& p : pose_curvature_)
+    if (p.stencil.options == options) return p;
+  return pose_curvature_.emplace_back(
+      PoseCurvature{build_curvature_stencil(*rest_positions_, topology(), options,
+                                            rest_mean_edge_length_, &vertex_order()),
+                    {}});
+}
+
 const CurvatureField& Surface::curvature(const CurvatureOptions& options,
                                          const Progress& progress) const {
   std::lock_guard lock(mutex_);
   for (const CurvatureField& field : curvature_)
-    if (field.options == options) return field;
+    if (field.options == options) {
+      field.complete();
+      return field;
+    }
   if (rest_positions_) {
-    PoseCurvature* pose = nullptr;
-    for (PoseCurvature& p : pose_curvature_)
-      if (p.stencil.options == options) pose = &p;
-    if (!pose)
-      pose = &pose_curvature_.emplace_back(
-          PoseCurvature{build_curvature_stencil(*rest_positions_, topology(), options,
-                                                rest_mean_edge_length_, &vertex_order()),
-                        {}});
+    PoseCurvature& pose = pose_curvature(options);
     // The previous pose's field gives its storage to this one.
-    evaluate_curvature(pose->stencil, mesh_, topology(), face_normals(), vertex_normals(),
-                       pose->spare, progress);
-    curvature_.push_back(std::move(pose->spare));
+    evaluate_curvature(pose.stencil, mesh_, topology(), face_normals(), vertex_normals(),
+                       pose.spare, progress);
+    curvature_.push_back(std::move(pose.spare));
     return curvature_.back();
   }
   curvature_.push_back(compute_curvature(mesh_, topology(), face_normals(), vertex_normals(),
                                          options, mean_edge_length(), progress, &vertex_order()));
+  return curvature_.back();
+}
+
+const CurvatureField& Surface::curvature_on_demand(const CurvatureOptions& options) const {
+  std::lock_guard lock(mutex_);
+  if (!rest_positions_) return curvature(options);
+  for (const CurvatureField& field : curvature_)
+    if (field.options == options) return field;
+  PoseCurvature& pose = pose_curvature(options);
+  curvature_.push_back(glint::curvature_on_demand(pose.stencil, mesh_, topology(), face_normals(),
+                                                  vertex_normals(),
+                                                  std::move(pose.spare.principal)));
   return curvature_.back();
 }
 

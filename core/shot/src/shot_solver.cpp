@@ -105,7 +105,8 @@ ShotSolver::ShotSolver(Surface& surface, const SceneContents& scene,
 
 HighlightSolver& ShotSolver::still_solver() {
   if (posable_ && (!solver_ || solver_pose_ != posable_->pose_id())) {
-    solver_.emplace(*posable_, posable_->curvature(curvature_options_));
+    // A pose's search reads the curvature of a few hundred vertices: evaluated where it reads.
+    solver_.emplace(*posable_, posable_->curvature_on_demand(curvature_options_));
     solver_pose_ = posable_->pose_id();
   }
   return *solver_;

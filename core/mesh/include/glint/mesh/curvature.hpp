@@ -58,10 +58,28 @@ PrincipalCurvature principal_curvature(const SymmetricTensor& tensor, const glm:
 // curvature across emin) plus κmin along emax.
 SymmetricTensor tangent_tensor(const PrincipalCurvature& p);
 
+namespace detail {
+struct OnDemandCurvature;
+}
+
 struct CurvatureField {
   CurvatureOptions options;
   double radius = 0.0;  // resolved ball radius
-  Array<PrincipalCurvature> principal;
+  // Per vertex. Complete, except in a field made on demand (a pose's, see
+  // Surface::curvature_on_demand()): there at() fills the vertices it is asked for and
+  // complete() the rest, each to the same bits as the whole field at once.
+  mutable Array<PrincipalCurvature> principal;
+  mutable std::shared_ptr<detail::OnDemandCurvature> on_demand;  // none: complete
+
+  const PrincipalCurvature& at(Index v) const;
+  void complete() const;  // not for concurrent use while vertices are missing
+
+  CurvatureField() = default;
+  CurvatureField(CurvatureField&&) = default;
+  CurvatureField& operator=(CurvatureField&&) = default;
+  // A copy is complete (the original is completed first).
+  CurvatureField(const CurvatureField& other);
+  CurvatureField& operator=(const CurvatureField& other);
 };
 
 // `visit_order` (optional) is a spatially coherent vertex order to compute in, for cache reuse on
@@ -86,8 +104,9 @@ struct CurvatureStencil {
   };
   CurvatureOptions options;
   double radius = 0.0;   // resolved on the first pose
-  Array<Index> order;    // the vertices in the order their balls are stored
-  Array<Index> offsets;  // ball of order[i]: entries[offsets[i] .. offsets[i + 1])
+  Array<Index> order;     // the vertices in the order their balls are stored
+  Array<Index> position;  // of each vertex in `order`
+  Array<Index> offsets;   // ball of order[i]: entries[offsets[i] .. offsets[i + 1])
   Array<Entry> entries;
 };
 
@@ -103,6 +122,14 @@ void evaluate_curvature(const CurvatureStencil& stencil, const TriangleMesh& mes
                         const MeshTopology& topology, const Array<glm::vec3>& face_normals,
                         const Array<glm::vec3>& vertex_normals, CurvatureField& field,
                         const Progress& progress = {});
+
+// A pose's field to be evaluated on demand (CurvatureField::at()); the stencil, mesh, topology
+// and normals must outlive it and stay as they are.
+CurvatureField curvature_on_demand(const CurvatureStencil& stencil, const TriangleMesh& mesh,
+                                   const MeshTopology& topology,
+                                   const Array<glm::vec3>& face_normals,
+                                   const Array<glm::vec3>& vertex_normals,
+                                   Array<PrincipalCurvature> storage = {});
 
 // The tensor evaluated directly in a ball around any surface point (options.radius > 0), for
 // curvature at a scale coarser than the per-vertex field, e.g. at a highlight's size. Dihedral

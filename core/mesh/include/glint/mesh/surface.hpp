@@ -40,6 +40,10 @@ class Surface {
   const Array<glm::vec3>& vertex_normals() const;
   const CurvatureField& curvature(const CurvatureOptions& options,
                                   const Progress& progress = {}) const;
+  // The same field, on a later pose evaluated only where it is read (CurvatureField::at(); a
+  // pose's search reads a few hundred vertices); curvature() completes it. On the rest pose it is
+  // curvature().
+  const CurvatureField& curvature_on_demand(const CurvatureOptions& options) const;
   const FaceClusters& clusters() const;
   // Vertices in a spatially coherent order (Morton order of the first pose), for cache reuse.
   const Array<Index>& vertex_order() const;
@@ -61,6 +65,8 @@ class Surface {
 
  private:
   void start_pose(Array<glm::vec3>&& positions, std::uint64_t tag);  // under the lock
+  struct PoseCurvature;
+  PoseCurvature& pose_curvature(const CurvatureOptions& options) const;  // under the lock
 
   TriangleMesh mesh_;
   mutable std::recursive_mutex mutex_;
