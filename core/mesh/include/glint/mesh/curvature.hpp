@@ -103,7 +103,7 @@ struct CurvatureStencil {
     float share = 0;  // |e ∩ B| / |e| (or the smooth weight's mean along e) on the first pose
   };
   CurvatureOptions options;
-  double radius = 0.0;   // resolved on the first pose
+  double radius = 0.0;    // resolved on the first pose
   Array<Index> order;     // the vertices in the order their balls are stored
   Array<Index> position;  // of each vertex in `order`
   Array<Index> offsets;   // ball of order[i]: entries[offsets[i] .. offsets[i + 1])
