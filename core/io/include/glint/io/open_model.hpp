@@ -20,10 +20,12 @@ namespace glint {
 struct LoadedModel {
   std::filesystem::path path;  // absolute, normalised
   std::unique_ptr<Surface> surface;
-  const CurvatureField* curvature = nullptr;  // owned by the surface
-  LoadReport report;                          // parser warnings, orientation, document problems
-  SceneContents scene;                        // a scene file's parts, bones and clips
-  BoundingBox bounds;                         // of the vertices faces use
+  // Owned by the surface: the rest pose's, valid until a view or a shot poses a character (then
+  // ask surface->curvature() for the pose's).
+  const CurvatureField* curvature = nullptr;
+  LoadReport report;    // parser warnings, orientation, document problems
+  SceneContents scene;  // a scene file's parts, bones and clips
+  BoundingBox bounds;   // of the vertices faces use
   std::string sha256;
   double load_ms = 0, curvature_ms = 0;
   std::optional<HighlightDocument> highlights;  // from the sidecar, when one was read
