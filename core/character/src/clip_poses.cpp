@@ -53,8 +53,12 @@ std::uint64_t pose_tag(const PoseKey& key) {
   return tag == 0 || tag == ~std::uint64_t{0} ? 1 : tag;
 }
 
-ClipPoses::ClipPoses(const SceneContents& scene, std::size_t capacity)
-    : scene_(scene), capacity_(std::max<std::size_t>(1, capacity)) {}
+ClipPoses::ClipPoses(const SceneContents& scene, std::size_t bytes) : scene_(scene) {
+  std::size_t vertices = scene.rig.mesh_position.size();
+  for (const auto& frames : scene.rig.clip_frames)
+    if (!frames.empty()) vertices = std::max(vertices, frames.front().size());
+  capacity_ = std::max<std::size_t>(1, bytes / std::max<std::size_t>(1, 12 * vertices));
+}
 
 std::shared_ptr<const Array<glm::vec3>> ClipPoses::positions(const PoseKey& key) {
   const auto hit = std::find_if(cache_.begin(), cache_.end(),

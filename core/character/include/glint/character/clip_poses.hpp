@@ -42,8 +42,11 @@ std::uint64_t pose_tag(const PoseKey& key);
 
 class ClipPoses {
  public:
-  // `scene` must outlive this. `capacity`: the poses kept (each 12 bytes a vertex).
-  explicit ClipPoses(const SceneContents& scene, std::size_t capacity = 64);
+  // `scene` must outlive this. It keeps as many poses as fit in `bytes` (12 a vertex), at
+  // least one.
+  static constexpr std::size_t kDefaultBytes = std::size_t{256} << 20;
+  explicit ClipPoses(const SceneContents& scene, std::size_t bytes = kDefaultBytes);
+  std::size_t capacity() const { return capacity_; }
 
   // The vertices of the pose, posed on first use.
   std::shared_ptr<const Array<glm::vec3>> positions(const PoseKey& key);
