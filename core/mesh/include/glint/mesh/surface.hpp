@@ -42,7 +42,7 @@ class Surface {
                                   const Progress& progress = {}) const;
   // The same field, on a later pose evaluated only where it is read (CurvatureField::at(); a
   // pose's search reads a few hundred vertices); curvature() completes it. On the rest pose it is
-  // curvature().
+  // curvature(). Until it is complete, the field it gives is for one thread.
   const CurvatureField& curvature_on_demand(const CurvatureOptions& options) const;
   const FaceClusters& clusters() const;
   // Vertices in a spatially coherent order (Morton order of the first pose), for cache reuse.
