@@ -99,6 +99,7 @@ MainWindow::MainWindow() {
 
   fps_label_ = new QLabel(this);
   stage_label_ = new QLabel(this);
+  stage_label_->setObjectName("stage");
   iou_label_ = new QLabel(this);
   problems_label_ = new QLabel(this);
   model_label_ = new QLabel(this);
@@ -781,8 +782,9 @@ void MainWindow::update_unlit_layers() {
 
 void MainWindow::update_stats(double frame_ms) {
   if (sender() == viewport_) update_unlit_layers();
-  const FrameStats& s =
-      (central_->currentIndex() == 0 ? viewport_ : compare_->projected())->scene().stats();
+  SceneController& scene =
+      (central_->currentIndex() == 0 ? viewport_ : compare_->projected())->scene();
+  const FrameStats& s = scene.stats();
   // Frames per second over the last second while frames keep coming (a drag, an orbit); a
   // lone frame only has its render time.
   if (!frame_clock_.isValid()) frame_clock_.start();
@@ -801,10 +803,16 @@ void MainWindow::update_stats(double frame_ms) {
   // A keyed shot is tracked frame by frame (its searches are inside the tracking).
   const QString solved = s.faces ? tr(" · solved %1 %").arg(fraction, 0, 'f', 3)
                                  : tr(" · tracked to frame %1").arg(document_.frame());
-  stage_label_->setText(tr("search %1 ms%2%3")
-                            .arg(s.search_ms, 0, 'f', 2)
-                            .arg(s.searched ? QString() : tr(" (cached)"))
-                            .arg(solved));
+  const BackgroundShot* posing = scene.background();
+  if (s.pending && posing && !posing->error().empty())
+    stage_label_->setText(tr("posing failed: %1").arg(QString::fromStdString(posing->error())));
+  else if (s.pending)
+    stage_label_->setText(tr("posing frame %1…").arg(document_.frame()));
+  else
+    stage_label_->setText(tr("search %1 ms%2%3")
+                              .arg(s.search_ms, 0, 'f', 2)
+                              .arg(s.searched ? QString() : tr(" (cached)"))
+                              .arg(solved));
   stage_label_->setToolTip(
       tr("Maximal-intensity search (reruns only when the light, camera or regions change) and the "
          "share of faces that reached the solve"));

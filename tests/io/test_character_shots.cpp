@@ -9,7 +9,10 @@
 // old place in space would land on the Head. Carried through the pose (the same face and
 // barycentric point), it stays on the Sword.
 
+#include <atomic>
+#include <chrono>
 #include <fstream>
+#include <thread>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -19,6 +22,7 @@
 #include "glint/io/open_model.hpp"
 #include "glint/io/sidecar.hpp"
 #include "glint/mesh/closest_point.hpp"
+#include "glint/shot/background_shot.hpp"
 #include "glint/shot/shot_solver.hpp"
 
 #include "gltf_writer.hpp"
@@ -131,6 +135,82 @@ TEST(CharacterShots, TheClipIsSavedByNameAndAMissingOneIsNamed) {
   EXPECT_EQ(w[0].pointer, "/timeline/clip");
   EXPECT_NE(w[0].reason.find("'Walk'"), std::string::npos) << w[0].reason;
   EXPECT_NE(w[0].reason.find("'Leap'"), std::string::npos) << w[0].reason;
+}
+
+// What a view does until its frame is ready: asks, and takes it once it can (30 s at most).
+std::optional<TrackedFrame> wait_for(BackgroundShot& shot, const HighlightDocument& d, int frame,
+                                     Surface& view) {
+  for (int i = 0; i < 30000; ++i) {
+    shot.request(d, frame, view.pose_tag());
+    if (std::optional<TrackedFrame> t = shot.take(d, frame, view)) return t;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return std::nullopt;
+}
+
+void expect_same_frame(const TrackedFrame& a, const TrackedFrame& b) {
+  ASSERT_EQ(a.frame, b.frame);
+  ASSERT_EQ(a.layers.size(), b.layers.size());
+  for (std::size_t i = 0; i < a.layers.size(); ++i) {
+    const TrackedLayer &x = a.layers[i], &y = b.layers[i];
+    ASSERT_EQ(x.solved.found, y.solved.found);
+    EXPECT_EQ(x.solved.maximum.face, y.solved.maximum.face);
+    EXPECT_EQ(x.solved.maximum.alpha, y.solved.maximum.alpha);
+    EXPECT_EQ(x.solved.maximum.beta, y.solved.maximum.beta);
+    EXPECT_EQ(x.solved.maximum.position, y.solved.maximum.position);
+    EXPECT_EQ(x.solved.automatic.right, y.solved.automatic.right);
+    EXPECT_EQ(x.solved.automatic.up, y.solved.automatic.up);
+    EXPECT_EQ(x.solved.automatic.size, y.solved.automatic.size);
+    EXPECT_EQ(x.jumped, y.jumped);
+    EXPECT_EQ(x.slide, y.slide);
+  }
+}
+
+// The shot tracked on a thread of its own gives the frames ShotSolver gives on the caller's, to
+// the bit, in whatever order they are asked for; the view's surface takes each frame's pose with
+// it; a frame of a document changed since is never handed over; and while the thread has not
+// got to a frame, the view's surface stays as it was.
+TEST(CharacterShots, TrackedInTheBackgroundTheFramesAreTheSolversToTheBit) {
+  const fs::path dir = leaping_folder();
+  const std::unique_ptr<LoadedModel> reference = open_model(dir / "leap.gltf");
+  const std::unique_ptr<LoadedModel> view = open_model(dir / "leap.gltf");
+  HighlightDocument d = leap_document(reference->scene);
+  ShotSolver shot(*reference->surface, reference->scene);
+  std::atomic<int> ready{0};
+  BackgroundShot background(*view->surface, view->scene, [&] { ++ready; });
+  for (const int f : {25, 3, 14, 14, 1, 20}) {
+    SCOPED_TRACE(f);
+    const std::optional<TrackedFrame> got = wait_for(background, d, f, *view->surface);
+    ASSERT_TRUE(got);
+    expect_same_frame(*got, shot.solve(d, f));
+    shot.pose(d, f);
+    EXPECT_EQ(view->surface->mesh().positions, reference->surface->mesh().positions);
+    EXPECT_EQ(view->surface->vertex_normals(), reference->surface->vertex_normals());
+    EXPECT_EQ(view->surface->pose_tag(), reference->surface->pose_tag());
+  }
+  EXPECT_GE(ready.load(), 5);
+
+  // Another light: frame 10 of the old document is never taken for it, nor the other way.
+  const HighlightDocument before = d;
+  d.light = Light::directional({0.3f, 0.2f, 1.f});
+  const std::optional<TrackedFrame> lit = wait_for(background, d, 10, *view->surface);
+  ASSERT_TRUE(lit);
+  expect_same_frame(*lit, shot.solve(d, 10));
+  EXPECT_FALSE(background.take(before, 10, *view->surface));
+  EXPECT_FALSE(background.take(d, 11, *view->surface));
+
+  // Held before its next step, the thread hands nothing over and the view keeps its pose.
+  background.set_paused(true);
+  const Array<glm::vec3> shown = view->surface->mesh().positions;
+  background.request(d, 22, view->surface->pose_tag());
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_FALSE(background.take(d, 22, *view->surface));
+  EXPECT_EQ(view->surface->mesh().positions, shown);
+  background.set_paused(false);
+  const std::optional<TrackedFrame> later = wait_for(background, d, 22, *view->surface);
+  ASSERT_TRUE(later);
+  expect_same_frame(*later, shot.solve(d, 22));
+  EXPECT_TRUE(background.error().empty()) << background.error();
 }
 
 }  // namespace

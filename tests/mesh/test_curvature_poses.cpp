@@ -220,3 +220,60 @@ TEST(CurvaturePoses, OnDemandGivesTheWholeFieldsBitsWhereverItIsRead) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+// A pose handed from one surface to another of the same mesh (a thread that poses its own
+// surface gives the pose to the one a view draws): the receiving surface answers with the
+// giver's bits, and computes nothing.
+TEST(CurvaturePoses, AnAdoptedPoseIsTheGiversToTheBit) {
+  const TriangleMesh torus = test::make_torus(1.0, 0.3, 64, 24);
+  Surface giver(torus), taker(torus);
+  Array<glm::vec3> bent = giver.mesh().positions;
+  for (glm::vec3& p : bent)
+    p.z += 0.3f * std::sin(2.f * p.x);
+  giver.set_positions(bent, 42);
+  giver.curvature({});
+  Surface::PoseArrays pose = giver.copy_pose({CurvatureOptions{}});
+  const std::uint64_t before = taker.pose_id();
+  taker.adopt_pose(std::move(pose));
+  EXPECT_EQ(taker.pose_tag(), 42u);
+  EXPECT_GT(taker.pose_id(), before) << "views that follow the pose id see a new pose";
+  EXPECT_TRUE(taker.posed());
+  EXPECT_EQ(taker.rest_positions(), torus.positions);
+  EXPECT_EQ(taker.mesh().positions, giver.mesh().positions);
+  EXPECT_EQ(taker.face_normals(), giver.face_normals());
+  EXPECT_EQ(taker.vertex_normals(), giver.vertex_normals());
+  const FaceClusters &a = giver.clusters(), &b = taker.clusters();
+  EXPECT_EQ(a.faces, b.faces);
+  EXPECT_EQ(a.face_normals, b.face_normals);
+  ASSERT_EQ(a.clusters.size(), b.clusters.size());
+  for (std::size_t c = 0; c < a.clusters.size(); ++c) {
+    ASSERT_EQ(a.clusters[c].radius, b.clusters[c].radius) << c;
+    ASSERT_EQ(a.clusters[c].bounds.direction_cos, b.clusters[c].bounds.direction_cos) << c;
+    ASSERT_EQ(a.clusters[c].bounds.vertex_normals.axis, b.clusters[c].bounds.vertex_normals.axis);
+  }
+  // The curvature came with it, complete: asked for on demand, it is the same field.
+  const CurvatureField& on_demand = taker.curvature_on_demand({});
+  EXPECT_FALSE(on_demand.on_demand);
+  const CurvatureField& expected = giver.curvature({});
+  for (std::size_t v = 0; v < bent.size(); ++v) {
+    ASSERT_EQ(on_demand.principal[v].kmax, expected.principal[v].kmax) << v;
+    ASSERT_EQ(on_demand.principal[v].emin, expected.principal[v].emin) << v;
+  }
+  // A later pose of its own is evaluated on the rest pose's neighbourhoods, as the giver's.
+  taker.set_positions(torus.positions);
+  giver.set_positions(torus.positions);
+  for (std::size_t v = 0; v < bent.size(); v += 37)
+    ASSERT_EQ(taker.curvature({}).principal[v].kmin, giver.curvature({}).principal[v].kmin) << v;
+
+  // A pose of another mesh is refused, and the surface keeps its own.
+  Surface other(test::make_torus(1.0, 0.3, 32, 12));
+  other.set_positions(other.mesh().positions, 7);
+  EXPECT_THROW(taker.adopt_pose(other.copy_pose({})), std::invalid_argument);
+  EXPECT_EQ(taker.mesh().positions, torus.positions);
+}
+
+}  // namespace
+}  // namespace glint

@@ -33,6 +33,7 @@ set(glint_ui_test_functions
   layersOnDifferentPartsWithRegions
   aCharactersPartsAreRegionsByName
   aCharactersClipPlaysAndTheHighlightRidesOnItsPart
+  aFrameNotPosedYetLeavesTheLastCompleteFrameOnShow
   saveQuitReopenFindsEverything
   lightGizmoDragMovesTheLight
   viewportSurvivesReparentingAndResizing

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QTest>
 #include <QWheelEvent>
@@ -76,10 +77,23 @@ bool StudioFixture::open(const std::filesystem::path& file,
   return !error_title.has_value();
 }
 
-QImage StudioFixture::grab() {
+QImage StudioFixture::grab_as_is(bool* complete) {
   QApplication::processEvents();  // pending layout: the frame is grabbed at the size shown
   QImage frame = viewport().grabFramebuffer();
+  if (complete) *complete = !viewport().scene().stats().pending;  // of this frame, not a later one
   QApplication::processEvents();
+  return frame;
+}
+
+QImage StudioFixture::grab() {
+  QElapsedTimer clock;
+  clock.start();
+  bool complete = false;
+  QImage frame = grab_as_is(&complete);
+  while (!complete && clock.elapsed() < 60000) {
+    QTest::qWait(2);
+    frame = grab_as_is(&complete);
+  }
   return frame;
 }
 

@@ -37,7 +37,11 @@ class StudioFixture {
   // Opens and waits; false when the load failed (last_error() says why).
   bool open(const std::filesystem::path& file,
             const std::optional<std::filesystem::path>& sidecar = {});
-  QImage grab();  // renders the main viewport now and returns its framebuffer
+  // Renders the main viewport and returns its framebuffer once the frame is complete (a
+  // character's pose is computed on a thread: until it is ready the last frame stays on show).
+  QImage grab();
+  // The framebuffer of one render now, complete or not (`complete` says which).
+  QImage grab_as_is(bool* complete = nullptr);
   // Makes layer `index` a green marker (undoable edit, then the undo history is cleared).
   void mark_layer(int index);
 

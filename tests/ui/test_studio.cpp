@@ -123,6 +123,29 @@ class StudioTest : public QObject {
   bool open_bear(StudioFixture& f, const char* name = "bear.glint.json") {
     return f.open(kBear, dir() / name);
   }
+  // The leaping character (Head and Sword) playing its clip "Leap" with nothing keyed, its layer
+  // a green marker on the Sword's material, seen along −z at both places of the Sword. False
+  // when a step failed.
+  bool play_the_leap(StudioFixture& f) {
+    if (!f.open(write_leaping_character(dir()), dir() / "leap.glint.json")) return false;
+    f.mark_layer(0);
+    f.document().edit_layer(0, "Region", [&](HighlightLayer& l) {
+      l.region = part_region(f.document().model().scene, "Steel");
+    });
+    auto* clip = f.window().findChild<QComboBox*>("Clip");
+    if (!clip || !clip->isVisibleTo(&f.window())) return false;
+    const int leap = clip->findData(QString("Leap"));
+    if (leap <= 0) return false;
+    clip->setCurrentIndex(leap);
+    Q_EMIT clip->activated(leap);
+    CameraState view;
+    view.position = {0, 2, 20};
+    view.focal_point = {0, 2, 0};
+    view.parallel_scale = 4;
+    apply_camera_state(f.viewport().camera(), view);
+    f.viewport().camera_moved();
+    return f.document().highlights().timeline.clip == "Leap";
+  }
 
  private Q_SLOTS:
   void initTestCase() {
@@ -484,27 +507,11 @@ class StudioTest : public QObject {
   // alone (front faces, as the view projects them) into a part mask off screen.
   void aCharactersClipPlaysAndTheHighlightRidesOnItsPart() {
     StudioFixture f;
-    QVERIFY(f.open(write_leaping_character(dir()), dir() / "leap.glint.json"));
-    f.mark_layer(0);
-    f.document().edit_layer(0, "Region", [&](HighlightLayer& l) {
-      l.region = part_region(f.document().model().scene, "Steel");
-    });
+    QVERIFY(play_the_leap(f));
     auto* clip = f.window().findChild<QComboBox*>("Clip");
-    QVERIFY(clip && clip->isVisibleTo(&f.window()));
-    const int leap = clip->findData(QString("Leap"));
-    QVERIFY(leap > 0);
-    clip->setCurrentIndex(leap);
-    Q_EMIT clip->activated(leap);
     const Timeline& t = f.document().highlights().timeline;
-    QCOMPARE(t.clip, std::string("Leap"));
     QCOMPARE(t.first, 1);
     QCOMPARE(t.last, 25);
-    CameraState view;  // along −z at both places of the Sword
-    view.position = {0, 2, 20};
-    view.focal_point = {0, 2, 0};
-    view.parallel_scale = 4;
-    apply_camera_state(f.viewport().camera(), view);
-    f.viewport().camera_moved();
     const std::vector<std::uint32_t> steel = faces_named(f.document().model().scene, "Steel");
     for (int frame = t.first; frame <= t.last; ++frame) {
       f.document().set_frame(frame);
@@ -558,6 +565,52 @@ class StudioTest : public QObject {
     QCOMPARE(f.document().surface().mesh().positions, f.document().surface().rest_positions());
     f.document().undo_stack()->undo();
     QCOMPARE(f.document().highlights().timeline.clip, std::string("Leap"));
+  }
+  // Poses are computed on a thread of their own: a frame whose pose is not ready yet does not
+  // hold up the window, and what is on show meanwhile is the last complete frame, pixel for
+  // pixel — never the new pose with the old highlights or half a frame.
+  void aFrameNotPosedYetLeavesTheLastCompleteFrameOnShow() {
+    StudioFixture f;
+    QVERIFY(play_the_leap(f));
+    const std::uint32_t sword_vertex =
+        f.document()
+            .surface()
+            .mesh()
+            .triangles[faces_named(f.document().model().scene, "Steel")[0]]
+            .x;
+    const auto sword_y = [&] { return f.document().surface().mesh().positions[sword_vertex].y; };
+    f.document().set_frame(5);
+    const QImage before = f.grab();
+    QVERIFY(!f.viewport().scene().stats().pending);
+    QVERIFY(sword_y() < 1.01f);
+    const Blob shown = green_blob(before, f.viewport().pixel_ratio());
+    QVERIFY(shown.pixels > 30);
+
+    BackgroundShot* posing = f.viewport().scene().background();
+    QVERIFY(posing);
+    posing->set_paused(true);
+    f.document().set_frame(20);  // after the leap
+    QElapsedTimer clock;
+    clock.start();
+    bool complete = true;
+    const QImage waiting = f.grab_as_is(&complete);
+    QVERIFY2(clock.elapsed() < 2000, "the window waited for the pose");
+    QVERIFY(!complete);
+    QCOMPARE(f.document().frame(), 20);
+    QVERIFY2(waiting == before, "the last complete frame stays on show");
+    QVERIFY2(sword_y() < 1.01f, "the view's surface keeps the pose on show");
+    auto* stage = f.window().findChild<QLabel*>("stage");
+    QVERIFY(stage && stage->text().contains("posing frame 20"));
+
+    posing->set_paused(false);
+    const QImage after = f.grab();
+    QVERIFY(!f.viewport().scene().stats().pending);
+    QVERIFY(sword_y() > 2.99f);
+    const Blob moved = green_blob(after, f.viewport().pixel_ratio());
+    QVERIFY(moved.pixels > 30);
+    // The Sword leapt 4 units up: its highlight went up the screen with it.
+    QVERIFY2(moved.centroid.y() < shown.centroid.y() - 50,
+             qPrintable(QString("%1 → %2").arg(shown.centroid.y()).arg(moved.centroid.y())));
   }
 
   void layersOnDifferentPartsWithRegions() {

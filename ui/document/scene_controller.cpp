@@ -35,6 +35,12 @@ void SceneController::model_replaced() {
   scene_ = document_.has_clips()
                ? std::make_unique<ShotScene>(document_.posable_surface(), document_.model().scene)
                : std::make_unique<ShotScene>(document_.surface(), document_.curvature());
+  // Poses are computed on a thread: scrubbing and playing never wait for one.
+  if (document_.has_clips())
+    scene_->track_in_background([this] {
+      QMetaObject::invokeMethod(
+          this, [this] { Q_EMIT needs_render(); }, Qt::QueuedConnection);
+    });
   ramp_.clear();
   document_changed();
 }
@@ -106,6 +112,8 @@ void SceneController::prepare_frame() {
         return TextureRef{textures.find(id), textures.version(id)};
       },
       !filter_.only_layer && !document_.changed_since_key().empty());
+  stats_.pending = f.pending;
+  if (f.pending) return;  // the last complete frame stays on show until this one is ready
   solved_ = f.solved;
   stats_.searched = f.searched;
   stats_.search_ms = f.search_ms;

@@ -31,6 +31,7 @@ struct FrameStats {
   bool searched = false;
   std::size_t faces = 0, solved = 0;
   double render_ms = 0;
+  bool pending = false;  // a character's frame still being posed: the last one is on show
 };
 
 class SceneController : public QObject {
@@ -48,6 +49,8 @@ class SceneController : public QObject {
   // Solves the layers for the renderer's camera and hands the frames to the renderer.
   void prepare_frame();
   const FrameStats& stats() const { return stats_; }
+  // A character's posing thread, while the document has clips.
+  BackgroundShot* background() { return scene_ ? scene_->background() : nullptr; }
   // The solved layers of the last frame, one per document layer (the filter's document when a
   // filter is set: then only `only_layer` is meaningful).
   const std::vector<SolvedLayer>& solved() const { return solved_; }

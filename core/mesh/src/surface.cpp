@@ -115,7 +115,7 @@ void Surface::set_positions(const Array<glm::vec3>& positions, std::uint64_t tag
   start_pose(std::move(storage), tag);
 }
 
-void Surface::start_pose(Array<glm::vec3>&& positions, std::uint64_t tag) {
+void Surface::begin_pose(Array<glm::vec3>&& positions, std::uint64_t tag) {
   if (!rest_positions_) {
     vertex_order();  // of the rest pose
     rest_mean_edge_length_ = mean_edge_length();
@@ -131,7 +131,41 @@ void Surface::start_pose(Array<glm::vec3>&& positions, std::uint64_t tag) {
     for (PoseCurvature& p : pose_curvature_)
       if (p.stencil.options == field.options) p.spare = std::move(field);
   curvature_.clear();
+}
+
+void Surface::start_pose(Array<glm::vec3>&& positions, std::uint64_t tag) {
+  begin_pose(std::move(positions), tag);
   if (clusters_) update_cluster_bounds(*clusters_, mesh_, face_normals(), vertex_normals());
+}
+
+Surface::PoseArrays Surface::copy_pose(const std::vector<CurvatureOptions>& curvature) const {
+  std::lock_guard lock(mutex_);
+  PoseArrays out;
+  out.tag = pose_tag_;
+  out.positions = mesh_.positions;
+  out.face_normals = face_normals();
+  out.vertex_normals = vertex_normals();
+  out.clusters = clusters();
+  for (const CurvatureOptions& options : curvature)
+    out.curvature.push_back(this->curvature(options));
+  return out;
+}
+
+void Surface::adopt_pose(PoseArrays&& pose) {
+  const std::size_t vertices = mesh_.positions.size(), faces = mesh_.triangles.size();
+  if (pose.positions.size() != vertices || pose.vertex_normals.size() != vertices
+      || pose.face_normals.size() != faces || pose.clusters.faces.size() != faces)
+    throw std::invalid_argument("a pose from another mesh");
+  for (const CurvatureField& field : pose.curvature)
+    if (field.principal.size() != vertices) throw std::invalid_argument("a pose from another mesh");
+  std::lock_guard lock(mutex_);
+  begin_pose(std::move(pose.positions), pose.tag);
+  face_normals_ = std::move(pose.face_normals);
+  vertex_normals_ = std::move(pose.vertex_normals);
+  face_normals_stale_ = vertex_normals_stale_ = false;
+  clusters_ = std::move(pose.clusters);
+  for (CurvatureField& field : pose.curvature)
+    curvature_.push_back(std::move(field));
 }
 
 const Array<glm::vec3>& Surface::rest_positions() const {

@@ -6,10 +6,22 @@
 
 namespace glint {
 
+namespace {
+constexpr std::chrono::microseconds kBackgroundWait{4000};
+}  // namespace
+
 ShotScene::ShotScene(const Surface& surface, const CurvatureField& curvature)
     : shot_(surface, curvature) {}
 
-ShotScene::ShotScene(Surface& surface, const SceneContents& scene) : shot_(surface, scene) {}
+ShotScene::ShotScene(Surface& surface, const SceneContents& scene)
+    : shot_(surface, scene), surface_(&surface), scene_(&scene) {}
+
+ShotScene::~ShotScene() = default;
+
+void ShotScene::track_in_background(std::function<void()> ready) {
+  if (surface_)
+    background_ = std::make_unique<BackgroundShot>(*surface_, *scene_, std::move(ready));
+}
 
 const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
                                            const HighlightDocument& shown, int frame,
@@ -20,8 +32,17 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
     const auto start = std::chrono::steady_clock::now();
     HighlightDocument shot = keyed;
     if (shot.camera_keys.empty()) shot.camera = camera;
-    const TrackedFrame& tracked = shot_.solve(shot, frame);
-    shot_.pose(shot, frame);  // a character is drawn in this frame's pose
+    std::optional<TrackedFrame> taken;
+    if (background_) {
+      background_->request(shot, frame, surface_->pose_tag());
+      // A few milliseconds at most: a small character's frame is drawn once, and a large one's
+      // never holds the view up.
+      taken = background_->take(shot, frame, *surface_, kBackgroundWait);  // and its pose
+      frame_.pending = !taken;
+      if (!taken) return frame_;
+    }
+    const TrackedFrame& tracked = taken ? *taken : shot_.solve(shot, frame);
+    if (!taken) shot_.pose(shot, frame);  // a character is drawn in this frame's pose
     last_shot_ = std::move(shot);
     last_frame_ = frame;
     has_shot_ = true;
@@ -60,6 +81,7 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
     }
   } else {
     has_shot_ = false;
+    frame_.pending = false;
     shot_.pose(shown, frame);  // the rest pose
     HighlightSolver& still = shot_.still_solver();
     frame_.solved = still.solve(shown, viewer);
@@ -76,7 +98,7 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
 }
 
 bool ShotScene::track_ahead(double budget_ms) {
-  if (!has_shot_) return false;
+  if (!has_shot_ || background_) return false;  // the thread tracks ahead by itself
   const Timeline& t = last_shot_.timeline;
   const std::size_t count = std::size_t(std::max(0, t.frame_count()));
   const auto start = std::chrono::steady_clock::now();

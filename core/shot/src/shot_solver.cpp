@@ -178,11 +178,6 @@ TrackedFrame ShotSolver::step(const HighlightDocument& document, int frame,
   return out;
 }
 
-namespace {
-
-// What tracking depends on: the document without the artist's offsets (they move the projector
-// off its automatic frame but never change which maximum a layer follows) and without the current
-// frame, so that scrubbing and dragging a keyed highlight keep the solved frames.
 HighlightDocument tracking_key(const HighlightDocument& document) {
   HighlightDocument key = document;
   key.timeline.current = key.timeline.first;  // where the artist is changes nothing tracked
@@ -194,8 +189,6 @@ HighlightDocument tracking_key(const HighlightDocument& document) {
   }
   return key;
 }
-
-}  // namespace
 
 const TrackedFrame& ShotSolver::solve(const HighlightDocument& document, int frame) {
   HighlightDocument key = tracking_key(document);

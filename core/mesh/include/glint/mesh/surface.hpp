@@ -63,8 +63,25 @@ class Surface {
   // Counts set_positions() calls: what was derived from an earlier pose is stale once it changes.
   std::uint64_t pose_id() const { return pose_id_; }
 
+  // A pose with what is derived from it, handed from one surface to another made of the same
+  // mesh: a thread that poses a surface of its own gives the pose to the one a view draws, which
+  // takes it at once instead of computing it again.
+  struct PoseArrays {
+    std::uint64_t tag = kUnnamedPose;
+    Array<glm::vec3> positions, face_normals, vertex_normals;
+    FaceClusters clusters;
+    std::vector<CurvatureField> curvature;  // complete fields, one per options
+  };
+  // Copies of the current pose, its normals and clusters and its curvature for each of
+  // `curvature` (computed first where it is not complete).
+  PoseArrays copy_pose(const std::vector<CurvatureOptions>& curvature) const;
+  // Moves to `pose` (copied from a surface of the same mesh): after it, every accessor returns
+  // what the other surface returned on that pose, and nothing is recomputed.
+  void adopt_pose(PoseArrays&& pose);
+
  private:
   void start_pose(Array<glm::vec3>&& positions, std::uint64_t tag);  // under the lock
+  void begin_pose(Array<glm::vec3>&& positions, std::uint64_t tag);  // what any new pose does
   struct PoseCurvature;
   PoseCurvature& pose_curvature(const CurvatureOptions& options) const;  // under the lock
 

@@ -7,10 +7,14 @@
 // frame (in Studio with the artist's changes since the key). No Qt.
 
 #include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "glint/highlights/highlight_solver.hpp"
 #include "glint/render/document_layers.hpp"
+#include "glint/shot/background_shot.hpp"
 #include "glint/shot/shot_solver.hpp"
 
 namespace glint {
@@ -22,6 +26,13 @@ class ShotScene {
   // frame's pose, and prepare() leaves `surface` in the pose of the frame it prepared (the rest
   // pose for a document without a clip). Draw it after set_surface()/update_pose().
   ShotScene(Surface& surface, const SceneContents& scene);
+  ~ShotScene();
+
+  // A character's keyed shot is then tracked and posed on a thread (background_shot.hpp), and
+  // prepare() never waits for it: until the frame asked for is ready it returns `pending` and
+  // the view keeps what it drew last; `ready` is called on the thread when it is.
+  void track_in_background(std::function<void()> ready);
+  BackgroundShot* background() { return background_.get(); }
 
   struct Frame {
     std::vector<SolvedLayer> solved;  // one per layer of `shown`, fitted to the textures
@@ -29,6 +40,10 @@ class ShotScene {
     bool searched = false;            // this call searched (a new frame, light, view or region)
     double search_ms = 0;             // of the last call that searched
     std::size_t faces = 0, solved_faces = 0;  // still documents: faces searched, faces solved
+    // Tracked in the background and not ready yet: the rest of the frame is the last call's
+    // (its layers may refer to a `shown` gone since: do not draw them again), and the view
+    // keeps drawing its last complete frame.
+    bool pending = false;
   };
 
   // `keyed` with its keys and `shown` the still document of `frame` (the same layers); `camera`
@@ -49,6 +64,9 @@ class ShotScene {
 
  private:
   ShotSolver shot_;
+  Surface* surface_ = nullptr;  // a character's
+  const SceneContents* scene_ = nullptr;
+  std::unique_ptr<BackgroundShot> background_;
   Frame frame_;
   std::size_t tracked_before_ = 0;
   HighlightDocument last_shot_;  // what the last keyed prepare() tracked

@@ -65,6 +65,11 @@ double rotation_degrees(const ProjectorFrame& a, const ProjectorFrame& b);
 // The automatic frame `frame` as tracked from `previous` (the rules above).
 ProjectorFrame tracked_frame(const ProjectorFrame& frame, const ProjectorFrame& previous);
 
+// What tracking depends on: the document without the artist's offsets (they move the projector
+// off its automatic frame but never change which maximum a layer follows) and without the current
+// frame, so that scrubbing and dragging a keyed highlight keep the solved frames.
+HighlightDocument tracking_key(const HighlightDocument& document);
+
 class ShotSolver {
  public:
   // A still model.
@@ -83,6 +88,10 @@ class ShotSolver {
   const TrackedFrame& solve(const HighlightDocument& document, int frame);
   // Frames solved so far for the current document.
   std::size_t cached_frames() const { return frames_.size(); }
+  // Whether the frames cached are `document`'s (its tracking_key()).
+  bool tracks(const HighlightDocument& document) const {
+    return tracking_key(document) == document_;
+  }
   // Frames solved since construction (cached ones not counted again).
   std::size_t frames_solved() const { return solved_count_; }
 
