@@ -140,7 +140,7 @@ int run_render_shot(const Tokens& tokens, std::ostream& out) {
     at = document_at_frame(document, f);
     const ShotScene::Frame& frame =
         shot_scene->prepare(document, at, f, at.camera, viewer_of(at.camera), lookup);
-    scene.update_pose(surface.curvature(CurvatureOptions{}));
+    scene.update_pose();
     scene.set_light(at.light);
     apply_camera_state(scene.camera(), at.camera);
     scene.set_layers(frame.layers.layers);

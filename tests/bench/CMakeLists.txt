@@ -21,7 +21,8 @@ endif()
 
 if(TARGET glint_ui)
   add_executable(bench_studio bench_studio.cpp bench_vtk.cpp)
-  target_link_libraries(bench_studio PRIVATE glint::ui glint_bench_models benchmark::benchmark)
+  target_link_libraries(bench_studio PRIVATE glint::ui glint_bench_models glint_test_support
+    benchmark::benchmark)
   target_compile_definitions(bench_studio PRIVATE GLINT_MODELS_DIR="${GLINT_MODELS_DIR}"
     GLINT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
   glint_target_defaults(bench_studio)

@@ -196,7 +196,7 @@ void BM_PlayNinja(benchmark::State& state) {
     const ShotScene::Frame& f = shot.prepare(d, at, frame, at.camera, viewer_of(at.camera), lookup);
     solve_ms += ms_since(t);
     t = std::chrono::steady_clock::now();
-    scene.update_pose(surface.curvature({}));
+    scene.update_pose();
     scene.set_layers(f.layers.layers);
     upload_ms += ms_since(t);
     t = std::chrono::steady_clock::now();

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <optional>
 
@@ -28,11 +29,14 @@
 #include "glint/mesh/elapsed.hpp"
 #include "glint/render/camera_setup.hpp"
 #include "glint/render/offscreen_window.hpp"
+#include "glint/render/shot_scene.hpp"
 
 #include "bench_models.hpp"
 #include "bench_vtk.hpp"
 #include "document/mesh_loader.hpp"
+#include "document/scene_controller.hpp"
 #include "document/studio_document.hpp"
+#include "gltf_writer.hpp"
 #include "viewport/studio_viewport.hpp"
 
 namespace glint::bench {
@@ -183,6 +187,82 @@ void BM_StudioShotStillFrame(benchmark::State& state) {
     render_and_read(*scene.viewport);
 }
 
+// The leaping character (two icospheres of subdivision `level`, 20·4^level triangles each) with
+// its clip on the timeline, as Studio opens it.
+std::unique_ptr<LoadedModel> leaping_character(int level) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("bench-leap-" + std::to_string(level) + ".gltf");
+  if (!std::filesystem::exists(file)) std::ofstream(file) << test::leaping_sword_character(level);
+  return open_model(file, std::filesystem::temp_directory_path() / "bench-leap.glint.json", {});
+}
+
+// A scrub step on a character: the timeline moves a frame and the view draws at once, on the UI
+// thread, while the frame's pose is computed on the posing thread (BackgroundShot). The time is
+// what the UI thread spends; `until_complete_ms` how long after it the frame was complete (the
+// posing thread's share, timed apart). Argument: the spheres' subdivision level.
+void BM_StudioCharacterScrub(benchmark::State& state) {
+  ui::StudioDocument document;
+  ui::BrushSettings brush;
+  std::unique_ptr<LoadedModel> model = leaping_character(int(state.range(0)));
+  const std::size_t faces = model->surface->mesh().face_count();
+  HighlightDocument shot = test::leaping_sword_document(model->scene);
+  document.adopt(std::move(model), shot);
+  ui::StudioViewport v(document, brush);
+  v.resize(kWidth, kHeight);
+  v.show();
+  wait_until_exposed(v);
+  // As Studio waits: idle until the posing thread says the frame is ready, then one render.
+  bool ready = false;
+  QObject::connect(&v.scene(), &ui::SceneController::needs_render, [&] { ready = true; });
+  const auto complete = [&] {
+    for (int i = 0; i < 100000 && v.scene().stats().pending; ++i) {
+      ready = false;
+      for (int j = 0; j < 100000 && !ready; ++j)
+        QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 5);
+      render_and_read(v);
+    }
+  };
+  render_and_read(v);
+  complete();
+  const Timeline t = document.highlights().timeline;
+  int frame = t.first, direction = 1;
+  double until_complete = 0;
+  std::size_t pending = 0;
+  for (auto _ : state) {
+    if (frame + direction > t.last || frame + direction < t.first) direction = -direction;
+    frame += direction;
+    document.set_frame(frame);
+    render_and_read(v);
+    state.PauseTiming();
+    pending += v.scene().stats().pending;
+    const auto start = std::chrono::steady_clock::now();
+    complete();
+    until_complete += ms_since(start);
+    state.ResumeTiming();
+  }
+  state.counters["faces"] = double(faces);
+  state.counters["until_complete_ms"] = until_complete / double(state.iterations());
+  state.counters["shown_pending"] = double(pending) / double(state.iterations());
+}
+
+// What the same step cost before poses had a thread: the frame's shot solved and posed on the
+// caller's thread (ShotScene without a background), no render.
+void BM_CharacterFrameOnCallerThread(benchmark::State& state) {
+  std::unique_ptr<LoadedModel> model = leaping_character(int(state.range(0)));
+  const HighlightDocument shot = test::leaping_sword_document(model->scene);
+  ShotScene scene(*model->surface, model->scene);
+  const Timeline t = shot.timeline;
+  const Viewer viewer = viewer_of(shot.camera);
+  const auto textures = [](const std::string&) { return TextureRef{}; };
+  int frame = t.first, direction = 1;
+  for (auto _ : state) {
+    if (frame + direction > t.last || frame + direction < t.first) direction = -direction;
+    frame += direction;
+    benchmark::DoNotOptimize(scene.prepare(shot, shot, frame, shot.camera, viewer, textures));
+  }
+  state.counters["faces"] = double(model->surface->mesh().face_count());
+}
+
 // The demo mesh in VTK's default pipeline (Phong, one headlight), framed from the front.
 vtkSmartPointer<vtkRenderer> stock_renderer(StudioScene& scene) {
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
@@ -225,6 +305,12 @@ BENCHMARK(BM_StudioOrbitFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->M
 BENCHMARK(BM_StudioLightFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_StudioScrubFrame)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(BM_StudioShotStillFrame)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_StudioCharacterScrub)->Arg(4)->Arg(7)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_CharacterFrameOnCallerThread)
+    ->Arg(4)
+    ->Arg(7)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
 BENCHMARK(BM_StockVtkInViewport)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_StockVtkWindow)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 

@@ -3,12 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include "glint/highlights/direction_field.hpp"
 #include "glint/io/mesh_io.hpp"
 #include "glint/io/sidecar.hpp"
+#include "glint/mesh/bounds.hpp"
 #include "glint/render/shot_scene.hpp"
+#include "glint/render/toon_renderer.hpp"
 #include "glint/shot/document_at_frame.hpp"
 
 #include "models.hpp"
+#include "shapes.hpp"
 
 namespace glint {
 namespace {
@@ -50,6 +54,39 @@ TEST(ShotScene, AFrameTrackedAheadIsTheFrameAskedForDirectly) {
   const HighlightDocument still = document_at_frame(shot, 10);
   direct.prepare(still, still, 10, still.camera, viewer_of(still.camera), none);
   EXPECT_FALSE(direct.track_ahead(5.0));
+}
+
+// The principal directions that frame halfway-vector highlights are the pose's, made only while
+// such a layer is drawn: a character with projected layers alone never has its whole curvature
+// evaluated by the renderer (at a million triangles it costs more than the rest of a pose).
+TEST(ToonRendererPoses, DirectionsFollowThePoseWhileAHalfwayLayerIsDrawn) {
+  Surface s(test::make_torus(1.0, 0.3, 64, 24));
+  const BoundingBox box = bounding_box(s.mesh());
+  const double size = glm::length(glm::dvec3(box.max) - glm::dvec3(box.min));
+  const auto expected = [&] {
+    return smooth_directions(s.topology(), weighted_principal_directions(s.curvature({}), size),
+                             s.vertex_normals(), ToonRenderer::kDefaultDirectionSmoothing);
+  };
+  const auto bent = [&](float amount) {
+    Array<glm::vec3> p = s.rest_positions();
+    for (glm::vec3& v : p)
+      v.z += amount * std::sin(2.f * v.x);
+    return p;
+  };
+  ToonRenderer r;
+  r.set_surface(s, s.curvature({}));
+  RenderLayer projected, halfway;
+  halfway.method = HighlightMethod::HalfwayVector;
+  r.set_layers({&projected, 1});
+  s.set_positions(bent(0.3f));
+  r.update_pose();
+  EXPECT_TRUE(s.curvature_on_demand({}).on_demand) << "the renderer evaluated the whole field";
+
+  r.set_layers({&halfway, 1});  // now the directions are needed, on this pose
+  EXPECT_EQ(r.tangent_directions(), expected());
+  s.set_positions(bent(-0.2f));
+  r.update_pose();
+  EXPECT_EQ(r.tangent_directions(), expected());
 }
 
 }  // namespace

@@ -120,7 +120,7 @@ void SceneController::prepare_frame() {
   stats_.faces = f.faces;
   stats_.solved = f.solved_faces;
   not_drawn_ = f.layers.not_drawn;
-  renderer_->update_pose(document_.curvature());  // nothing unless the frame's pose is new
+  renderer_->update_pose();  // nothing unless the frame's pose is new
   renderer_->set_layers(f.layers.layers);
   if (!filter_.only_layer && keyed.animated() && !ahead_.isActive()) ahead_.start(0);
 }

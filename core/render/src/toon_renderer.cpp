@@ -120,7 +120,13 @@ struct ToonRenderer::State {
   glm::dvec3 origin{0.0};
   double size = 0;            // the surface's diagonal when it was set
   std::uint64_t pose_id = 0;  // the surface's pose uploaded
+  // Smoothed principal directions, which only halfway-vector layers read: made for a pose when
+  // such a layer is drawn on it (at a million triangles they cost a quarter of a second).
   Array<glm::vec3> directions;
+  static constexpr std::uint64_t kNoPose = ~std::uint64_t{0};
+  std::uint64_t directions_pose = kNoPose;  // the pose `directions` belong to
+  CurvatureOptions curvature_options;       // of the field given with the surface
+  int direction_smoothing = ToonRenderer::kDefaultDirectionSmoothing;
   std::unique_ptr<SilhouetteExtractor> silhouettes;
   SilhouetteStyle style;
   Viewer silhouette_viewer;  // the viewer the current edges were extracted for
@@ -136,6 +142,25 @@ struct ToonRenderer::State {
   TangentSource tangent_source = TangentSource::PrincipalDirections;
   bool fixed_reference = false;
   glm::vec3 reference{1.f, 0.f, 0.f};
+
+  bool draws_halfway_layers() const {
+    for (const RenderLayer& l : layers)
+      if (l.method != HighlightMethod::ProjectedTexture) return true;
+    return false;
+  }
+  // The direction field of the current pose (`curvature` its field, or the surface's).
+  void refresh_directions(const CurvatureField* curvature = nullptr) {
+    if (!surface || tangent_source != TangentSource::PrincipalDirections
+        || directions_pose == surface->pose_id())
+      return;
+    const CurvatureField& field = curvature ? *curvature : surface->curvature(curvature_options);
+    field.complete();
+    directions = smooth_directions(surface->topology(), weighted_principal_directions(field, size),
+                                   surface->vertex_normals(), direction_smoothing);
+    detail::set_tangent_arrays(polydata, directions);
+    map_tangent_attributes();
+    directions_pose = surface->pose_id();
+  }
 
   // Which faces each slot's halfway-vector layer may light: one texel per face (RGBA: a channel
   // per slot), read in the fragment shader at gl_PrimitiveID.
@@ -511,13 +536,17 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.joints_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
   s.size = glm::length(glm::dvec3(box.max) - glm::dvec3(box.min));
   s.pose_id = surface.pose_id();
-  s.directions =
-      smooth_directions(surface.topology(), weighted_principal_directions(curvature, s.size),
-                        surface.vertex_normals(), direction_smoothing);
+  s.curvature_options = curvature.options;
+  s.direction_smoothing = direction_smoothing;
+  // No direction field until a halfway-vector layer needs one; the shader's tangent attribute
+  // exists from the start.
+  s.directions.assign(surface.mesh().vertex_count(), glm::vec3(0.f));
   detail::set_tangent_arrays(s.polydata, s.directions);
+  s.directions_pose = State::kNoPose;
   s.tangent_source = TangentSource::PrincipalDirections;
   s.surface_mapper->SetInputData(s.polydata);
   s.map_tangent_attributes();
+  if (s.draws_halfway_layers()) s.refresh_directions(&curvature);
   s.surface_actor->SetVisibility(true);
   s.lines->SetPoints(s.polydata->GetPoints());
   // The previous mesh's edges index into points that are gone: no lines until the next frame
@@ -533,19 +562,14 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.upload_regions();
 }
 
-void ToonRenderer::update_pose(const CurvatureField& curvature, int direction_smoothing) {
+void ToonRenderer::update_pose(int direction_smoothing) {
   State& s = *state_;
   if (!s.surface || !s.polydata || s.pose_id == s.surface->pose_id()) return;
   const Surface& surface = *s.surface;
   s.pose_id = surface.pose_id();
   detail::set_points(s.polydata, surface.mesh(), surface.vertex_normals(), s.origin);
-  if (s.tangent_source == TangentSource::PrincipalDirections) {
-    s.directions =
-        smooth_directions(surface.topology(), weighted_principal_directions(curvature, s.size),
-                          surface.vertex_normals(), direction_smoothing);
-    detail::set_tangent_arrays(s.polydata, s.directions);
-    s.map_tangent_attributes();
-  }
+  s.direction_smoothing = direction_smoothing;
+  if (s.draws_halfway_layers()) s.refresh_directions();
   s.make_silhouettes();  // the extractor holds the face normals of the pose it was made on
 }
 
@@ -595,6 +619,7 @@ void ToonRenderer::set_layers(std::span<const RenderLayer> layers) {
     throw std::invalid_argument("at most " + std::to_string(kMaxRenderLayers)
                                 + " highlight layers");
   state_->layers.assign(layers.begin(), layers.end());
+  if (state_->draws_halfway_layers()) state_->refresh_directions();
   state_->upload_regions();
   state_->install_shaders();
   state_->upload_layer_textures();

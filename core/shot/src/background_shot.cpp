@@ -96,7 +96,15 @@ std::optional<BackgroundShot::Published> BackgroundShot::step(const Job& job, bo
   out.tracked = solver_->solve(job.shot, frame);
   solver_->pose(job.shot, frame);
   out.pose_tag = surface_->pose_tag();
-  if (out.pose_tag != shown_pose) out.pose = surface_->copy_pose({options_});
+  if (out.pose_tag != shown_pose) {
+    // The whole curvature only where a view draws it (halfway-vector layers' directions): at a
+    // million triangles it costs more than the rest of the pose.
+    const bool halfway = std::any_of(job.shot.layers.begin(), job.shot.layers.end(), [](auto& l) {
+      return l.method != HighlightMethod::ProjectedTexture;
+    });
+    out.pose =
+        surface_->copy_pose(halfway ? std::vector{options_} : std::vector<CurvatureOptions>{});
+  }
   return out;
 }
 

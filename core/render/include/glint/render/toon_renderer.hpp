@@ -53,11 +53,13 @@ class ToonRenderer {
                    int direction_smoothing = kDefaultDirectionSmoothing);
   // The surface given to set_surface() in a new pose (Surface::set_positions(): a character's
   // frame): positions, normals, principal directions and silhouettes follow it; the regions,
-  // layers, light and camera stay. Nothing when the surface has not moved since.
-  void update_pose(const CurvatureField& curvature,
-                   int direction_smoothing = kDefaultDirectionSmoothing);
-  // The per-vertex tangent directions the shader interpolates (smoothed principal directions,
-  // or the tangents given to set_tangents()).
+  // layers, light and camera stay. Nothing when the surface has not moved since. The principal
+  // directions are made only while a halfway-vector layer is drawn, from the surface's curvature
+  // with the options of the field given to set_surface().
+  void update_pose(int direction_smoothing = kDefaultDirectionSmoothing);
+  // The per-vertex tangent directions the shader interpolates (smoothed principal directions of
+  // the pose drawn, made once a halfway-vector layer is set and zero until then; or the tangents
+  // given to set_tangents()).
   const Array<glm::vec3>& tangent_directions() const;
   void set_tangents(const Array<glm::vec3>& tangents);  // switches to TangentSource::Given
   // The direction principal tangents are turned towards (Anjyo translation needs a sign);

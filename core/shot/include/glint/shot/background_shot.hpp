@@ -5,9 +5,10 @@
 //
 // The thread owns a surface made from the view's rest mesh and copies of the scene, so it shares
 // nothing with the view but what it hands over under a lock: a tracked frame, and the pose
-// (Surface::PoseArrays, curvature complete) that the view's surface adopts without computing it
-// again. After the frame asked for it tracks the rest of the shot ahead, one frame at a time, and
-// takes up a new request between any two frames. Its frames are ShotSolver's, to the bit.
+// (Surface::PoseArrays; its whole curvature when the shot has halfway-vector layers) that the
+// view's surface adopts without computing it again. After the frame asked for it tracks the rest of
+// the shot ahead, one frame at a time, and takes up a new request between any two frames. Its
+// frames are ShotSolver's, to the bit.
 
 #include <chrono>
 #include <condition_variable>
