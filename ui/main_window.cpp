@@ -210,7 +210,13 @@ void MainWindow::build_docks() {
   connect(timeline_, &TimelinePanel::playback_rate, this, [this](double target, double shown) {
     fps_label_->setText(tr("playing %1 fps · shown %2 fps").arg(target).arg(shown, 0, 'f', 1));
   });
-  connect(viewport_, &VtkViewport::frame_rendered, timeline_, &TimelinePanel::frame_drawn);
+  // Playback counts the frames really shown: complete, and each frame once (a character's frame
+  // still being posed redraws the one before).
+  connect(viewport_, &VtkViewport::frame_rendered, this, [this] {
+    if (viewport_->scene().stats().pending || document_.frame() == last_drawn_frame_) return;
+    last_drawn_frame_ = document_.frame();
+    timeline_->frame_drawn();
+  });
   connect(&document_, &StudioDocument::frame_changed, this, &MainWindow::frame_changed);
 }
 

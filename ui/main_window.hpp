@@ -141,6 +141,7 @@ class MainWindow : public QMainWindow {
   QAction* perspective_action_ = nullptr;
   std::map<Tool, QAction*> tool_actions_;
   QLabel *fps_label_, *stage_label_, *iou_label_, *model_label_;
+  int last_drawn_frame_ = -(1 << 30);  // the last frame playback counted as shown
   QLabel* problems_label_;  // what the open document's files got wrong, until the next open
   QProgressBar* progress_;
   QToolButton* cancel_;

@@ -38,8 +38,13 @@ void SceneController::model_replaced() {
   // Poses are computed on a thread: scrubbing and playing never wait for one.
   if (document_.has_clips())
     scene_->track_in_background([this] {
+      // A frame ready before the view drew it was taken then: only a view left waiting redraws.
       QMetaObject::invokeMethod(
-          this, [this] { Q_EMIT needs_render(); }, Qt::QueuedConnection);
+          this,
+          [this] {
+            if (stats_.pending) Q_EMIT needs_render();
+          },
+          Qt::QueuedConnection);
     });
   ramp_.clear();
   document_changed();
