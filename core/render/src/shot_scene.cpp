@@ -40,6 +40,7 @@ const ShotScene::Frame& ShotScene::prepare(const HighlightDocument& keyed,
       taken = background_->take(shot, frame, *surface_, kBackgroundWait);  // and its pose
       frame_.pending = !taken;
       if (!taken) return frame_;
+      frame_.faces = frame_.solved_faces = 0;  // the searches ran on the thread, inside tracking
     }
     const TrackedFrame& tracked = taken ? *taken : shot_.solve(shot, frame);
     if (!taken) shot_.pose(shot, frame);  // a character is drawn in this frame's pose
