@@ -213,9 +213,21 @@ TEST(CurvaturePoses, OnDemandGivesTheWholeFieldsBitsWhereverItIsRead) {
     ASSERT_EQ(completed.principal[v].kmin, whole.principal[v].kmin) << v;
     ASSERT_EQ(copy.principal[v].kmin, whole.principal[v].kmin) << v;
   }
-  // On the rest pose there is nothing to wait for: the field is whole.
-  Surface still(test::make_icosphere(3, 1.0));
-  EXPECT_FALSE(still.curvature_on_demand(o).on_demand);
+  // On the rest pose each vertex's ball is walked when it is read: compute_curvature()'s bits.
+  const TriangleMesh torus = test::make_torus(1.0, 0.3, 64, 24);
+  Surface still(torus);
+  const CurvatureField expected = fresh_curvature(still.mesh(), o);
+  const CurvatureField& read = still.curvature_on_demand(o);
+  ASSERT_TRUE(read.on_demand);
+  for (Index v = 0; v < Index(torus.positions.size()); v += 53) {
+    ASSERT_EQ(read.at(v).kmin, expected.principal[v].kmin) << v;
+    ASSERT_EQ(read.at(v).emax, expected.principal[v].emax) << v;
+  }
+  const CurvatureField& whole_rest = still.curvature(o);
+  EXPECT_EQ(&whole_rest, &read);
+  EXPECT_FALSE(whole_rest.on_demand);
+  for (std::size_t v = 0; v < torus.positions.size(); ++v)
+    ASSERT_EQ(whole_rest.principal[v].kmax, expected.principal[v].kmax) << v;
 }
 
 }  // namespace

@@ -36,8 +36,9 @@ void MeshLoader::start(const std::filesystem::path& file,
     try {
       QElapsedTimer since_report;
       since_report.start();
-      std::shared_ptr<LoadedModel> model =
-          open_model(file, sidecar, [&](const char* stage, double fraction) {
+      std::shared_ptr<LoadedModel> model = open_model(
+          file, sidecar,
+          [&](const char* stage, double fraction) {
             if (cancel_flag->load()) return false;
             if (since_report.elapsed() > 50 || fraction == 1.0) {
               since_report.restart();
@@ -50,7 +51,8 @@ void MeshLoader::start(const std::filesystem::path& file,
                   Qt::QueuedConnection);
             }
             return true;
-          });
+          },
+          CurvatureAtOpen::OnDemand);  // the first frame reads a few hundred vertices
       deliver([this, model] { Q_EMIT loaded(model); });
     } catch (const Cancelled&) {
       // cancel() already told the UI.

@@ -40,7 +40,11 @@ class StudioDocument : public QObject {
   // A character's views pose the surface for the frame they draw (ShotScene); the curvature is
   // that of the pose it is in.
   Surface& posable_surface() { return *model_->surface; }
-  const CurvatureField& curvature() const { return model_->surface->curvature(CurvatureOptions{}); }
+  // Evaluated where it is read (the UI thread's: a view completes it when it draws halfway-vector
+  // layers).
+  const CurvatureField& curvature() const {
+    return model_->surface->curvature_on_demand(CurvatureOptions{});
+  }
   // A character with clips to play.
   bool has_clips() const { return has_model() && !model_->scene.clips.empty(); }
   const HighlightDocument& highlights() const { return highlights_; }

@@ -19,7 +19,7 @@ bool is_sidecar_file(const std::filesystem::path& file) {
 
 std::unique_ptr<LoadedModel> open_model(
     const std::filesystem::path& file, const std::optional<std::filesystem::path>& sidecar_override,
-    const OpenProgress& progress) {
+    const OpenProgress& progress, CurvatureAtOpen curvature) {
   auto report = [&](const char* stage, double fraction) {
     if (progress && !progress(stage, fraction)) throw Cancelled();
   };
@@ -62,9 +62,12 @@ std::unique_ptr<LoadedModel> open_model(
 
   const auto curvature_start = std::chrono::steady_clock::now();
   report("Estimating the curvature", 0.4);
-  model->curvature = &model->surface->curvature(CurvatureOptions{}, [&](double f) {
-    return !progress || progress("Estimating the curvature", 0.4 + 0.5 * f);
-  });
+  model->curvature =
+      curvature == CurvatureAtOpen::OnDemand
+          ? &model->surface->curvature_on_demand(CurvatureOptions{})
+          : &model->surface->curvature(CurvatureOptions{}, [&](double f) {
+              return !progress || progress("Estimating the curvature", 0.4 + 0.5 * f);
+            });
   model->curvature_ms = ms_since(curvature_start);
   report("Grouping the faces", 0.92);
   model->surface->clusters();

@@ -401,12 +401,16 @@ void evaluate_curvature(const CurvatureStencil& stencil, const TriangleMesh& mes
 namespace detail {
 
 struct OnDemandCurvature {
-  const CurvatureStencil& stencil;
+  const CurvatureStencil* stencil;  // a pose's balls; none: walked on the mesh itself
   const TriangleMesh& mesh;
   const MeshTopology& topology;
   const Array<glm::vec3>& face_normals;
   const Array<glm::vec3>& vertex_normals;
   Array<std::uint8_t> done;  // per vertex
+  // Without a stencil: what compute_curvature() is given, and a walker made at the first read.
+  double mean_edge_length = 0;
+  const Array<Index>* visit_order = nullptr;
+  std::unique_ptr<BallWalker> walker;
 };
 
 }  // namespace detail
@@ -424,21 +428,60 @@ CurvatureField curvature_on_demand(const CurvatureStencil& stencil, const Triang
   field.radius = stencil.radius;
   field.principal = std::move(storage);
   field.principal.resize(nv);
-  field.on_demand = std::make_shared<detail::OnDemandCurvature>(detail::OnDemandCurvature{
-      stencil, mesh, topology, face_normals, vertex_normals, Array<std::uint8_t>(nv, 0)});
+  field.on_demand = std::make_shared<detail::OnDemandCurvature>(
+      detail::OnDemandCurvature{&stencil,
+                                mesh,
+                                topology,
+                                face_normals,
+                                vertex_normals,
+                                Array<std::uint8_t>(nv, 0),
+                                0,
+                                nullptr,
+                                {}});
+  return field;
+}
+
+CurvatureField curvature_on_demand(const TriangleMesh& mesh, const MeshTopology& topology,
+                                   const Array<glm::vec3>& face_normals,
+                                   const Array<glm::vec3>& vertex_normals,
+                                   const CurvatureOptions& options, double mean_edge_length,
+                                   const Array<Index>* visit_order) {
+  const std::size_t nv = mesh.vertex_count();
+  CurvatureField field;
+  field.options = options;
+  field.radius = resolve_curvature_radius(options, mean_edge_length);
+  field.principal.resize(nv);
+  field.on_demand = std::make_shared<detail::OnDemandCurvature>(
+      detail::OnDemandCurvature{nullptr,
+                                mesh,
+                                topology,
+                                face_normals,
+                                vertex_normals,
+                                Array<std::uint8_t>(nv, 0),
+                                mean_edge_length,
+                                visit_order,
+                                {}});
   return field;
 }
 
 const PrincipalCurvature& CurvatureField::at(Index v) const {
   if (on_demand && !on_demand->done[v]) {
-    const detail::OnDemandCurvature& d = *on_demand;
-    const Index i = d.stencil.position[v];
+    detail::OnDemandCurvature& d = *on_demand;
     TensorSums sums;
     // The edge terms the whole field computes once, here for this ball's edges: the same bits.
-    for (Index k = d.stencil.offsets[i]; k < d.stencil.offsets[i + 1]; ++k) {
-      const CurvatureStencil::Entry& entry = d.stencil.entries[k];
-      sums.add(edge_term(d.mesh, d.topology, d.face_normals, entry.edge, options.signed_angles),
-               entry.share);
+    const auto add = [&](std::size_t edge, float share) {
+      sums.add(edge_term(d.mesh, d.topology, d.face_normals, edge, options.signed_angles), share);
+    };
+    if (d.stencil) {
+      const Index i = d.stencil->position[v];
+      for (Index k = d.stencil->offsets[i]; k < d.stencil->offsets[i + 1]; ++k)
+        add(d.stencil->entries[k].edge, d.stencil->entries[k].share);
+    } else {
+      if (!d.walker)
+        d.walker = std::make_unique<BallWalker>(d.mesh.positions, d.topology, float(radius),
+                                                options.estimator);
+      const Index seed[1] = {v};
+      d.walker->walk(d.mesh.positions[v], seed, add);
     }
     principal[v] = principal_curvature(sums.tensor(), d.vertex_normals[v]);
     on_demand->done[v] = 1;
@@ -450,9 +493,14 @@ void CurvatureField::complete() const {
   if (!on_demand) return;
   const detail::OnDemandCurvature& d = *on_demand;
   CurvatureField whole;
-  whole.principal = std::move(principal);
   // Vertices already evaluated come out the same.
-  evaluate_curvature(d.stencil, d.mesh, d.topology, d.face_normals, d.vertex_normals, whole);
+  if (d.stencil) {
+    whole.principal = std::move(principal);
+    evaluate_curvature(*d.stencil, d.mesh, d.topology, d.face_normals, d.vertex_normals, whole);
+  } else {
+    whole = compute_curvature(d.mesh, d.topology, d.face_normals, d.vertex_normals, options,
+                              d.mean_edge_length, {}, d.visit_order);
+  }
   principal = std::move(whole.principal);
   on_demand.reset();
 }

@@ -76,9 +76,15 @@ const CurvatureField& Surface::curvature(const CurvatureOptions& options,
 
 const CurvatureField& Surface::curvature_on_demand(const CurvatureOptions& options) const {
   std::lock_guard lock(mutex_);
-  if (!rest_positions_) return curvature(options);
   for (const CurvatureField& field : curvature_)
     if (field.options == options) return field;
+  if (!rest_positions_) {
+    // The first pose: each vertex's ball walked when it is read.
+    curvature_.push_back(glint::curvature_on_demand(mesh_, topology(), face_normals(),
+                                                    vertex_normals(), options, mean_edge_length(),
+                                                    &vertex_order()));
+    return curvature_.back();
+  }
   PoseCurvature& pose = pose_curvature(options);
   curvature_.push_back(glint::curvature_on_demand(pose.stencil, mesh_, topology(), face_normals(),
                                                   vertex_normals(),

@@ -21,7 +21,8 @@ struct LoadedModel {
   std::filesystem::path path;  // absolute, normalised
   std::unique_ptr<Surface> surface;
   // Owned by the surface: the rest pose's, valid until a view or a shot poses a character (then
-  // ask surface->curvature() for the pose's).
+  // ask surface->curvature() for the pose's). Opened with CurvatureAtOpen::OnDemand, it is for
+  // one thread until complete (CurvatureField::complete()).
   const CurvatureField* curvature = nullptr;
   LoadReport report;    // parser warnings, orientation, document problems
   SceneContents scene;  // a scene file's parts, bones and clips
@@ -40,9 +41,13 @@ bool is_sidecar_file(const std::filesystem::path& file);
 // where the highlight document is read from and saved to. `progress(stage, fraction)` returning
 // false cancels. Throws InputError (a file that cannot be used) or Cancelled. Safe to run on any
 // thread: it touches nothing shared.
+// `curvature`: the whole field estimated while opening, or evaluated where it is read (a
+// view's first frame reads a few hundred vertices; Studio opens a million triangles that way).
 using OpenProgress = std::function<bool(const char* stage, double fraction)>;
+enum class CurvatureAtOpen { Whole, OnDemand };
 std::unique_ptr<LoadedModel> open_model(const std::filesystem::path& file,
                                         const std::optional<std::filesystem::path>& sidecar = {},
-                                        const OpenProgress& progress = {});
+                                        const OpenProgress& progress = {},
+                                        CurvatureAtOpen curvature = CurvatureAtOpen::Whole);
 
 }  // namespace glint

@@ -131,6 +131,15 @@ CurvatureField curvature_on_demand(const CurvatureStencil& stencil, const Triang
                                    const Array<glm::vec3>& vertex_normals,
                                    Array<PrincipalCurvature> storage = {});
 
+// compute_curvature()'s field evaluated on demand, each vertex's ball walked when it is read (a
+// model's first frame reads a few hundred vertices); complete() computes the rest at once. The
+// same bits either way. The mesh, topology, normals and order must outlive it unchanged.
+CurvatureField curvature_on_demand(const TriangleMesh& mesh, const MeshTopology& topology,
+                                   const Array<glm::vec3>& face_normals,
+                                   const Array<glm::vec3>& vertex_normals,
+                                   const CurvatureOptions& options, double mean_edge_length,
+                                   const Array<Index>* visit_order = nullptr);
+
 // The tensor evaluated directly in a ball around any surface point (options.radius > 0), for
 // curvature at a scale coarser than the per-vertex field, e.g. at a highlight's size. Dihedral
 // angles are computed for the edges the ball reaches only; the per-vertex scratch is kept

@@ -40,9 +40,9 @@ class Surface {
   const Array<glm::vec3>& vertex_normals() const;
   const CurvatureField& curvature(const CurvatureOptions& options,
                                   const Progress& progress = {}) const;
-  // The same field, on a later pose evaluated only where it is read (CurvatureField::at(); a
-  // pose's search reads a few hundred vertices); curvature() completes it. On the rest pose it is
-  // curvature(). Until it is complete, the field it gives is for one thread.
+  // The same field, evaluated only where it is read (CurvatureField::at(); a frame's search reads
+  // a few hundred vertices); curvature() completes it. Until it is complete, the field it gives
+  // is for one thread.
   const CurvatureField& curvature_on_demand(const CurvatureOptions& options) const;
   const FaceClusters& clusters() const;
   // Vertices in a spatially coherent order (Morton order of the first pose), for cache reuse.
