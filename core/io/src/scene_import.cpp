@@ -1,5 +1,6 @@
 #include "scene_import.hpp"
 
+#include <algorithm>
 #include <array>
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/IOStream.hpp>
@@ -200,7 +201,21 @@ class Flattener {
     const std::string node_name = out.scene.rig.nodes[std::size_t(node_index)].name;
     // The meshes one node places share welded vertices: exporters split one object into a mesh
     // per material, and its seams must stay closed.
-    std::unordered_map<std::array<std::uint32_t, 3>, Index, KeyHash> welded;
+    std::size_t vertices = 0, faces = 0;
+    for (unsigned k = 0; k < node.mNumMeshes; ++k)
+      if (node.mMeshes[k] < scene_.mNumMeshes && scene_.mMeshes[node.mMeshes[k]]) {
+        vertices += scene_.mMeshes[node.mMeshes[k]]->mNumVertices;
+        faces += scene_.mMeshes[node.mMeshes[k]]->mNumFaces;
+      }
+    WeldMap welded(vertices);
+    // Room for this node's meshes, growing geometrically across many small nodes.
+    const auto make_room = [](auto& array, std::size_t more) {
+      if (array.capacity() < array.size() + more)
+        array.reserve(std::max(array.size() + more, 2 * array.capacity()));
+    };
+    make_room(out.mesh.positions, vertices);
+    make_room(out.mesh.triangles, faces);
+    make_room(out.scene.face_part, faces);
     // A mirroring transform (negative determinant) reverses every triangle's winding: the
     // corners are swapped back so that faces keep the side the file meant as outside.
     const bool mirrored = glm::determinant(glm::dmat3(to_world)) < 0;
@@ -306,18 +321,49 @@ class Flattener {
     rig.weight_offsets.push_back(std::uint32_t(rig.weights.size()));
   }
 
-  struct KeyHash {
-    std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
-      std::uint64_t h = 1469598103934665603ull;
-      for (const std::uint32_t x : k)
-        h = (h ^ x) * 1099511628211ull;
+  // Positions (their bits) to flattened vertices: open addressing in one array, sized for every
+  // vertex of the node's meshes (a node-based map costs an allocation per vertex of a million).
+  class WeldMap {
+   public:
+    using Key = std::array<std::uint32_t, 3>;
+    explicit WeldMap(std::size_t vertices) {
+      std::size_t capacity = 16;
+      while (capacity < 2 * vertices)
+        capacity *= 2;
+      slots_.assign(capacity, Slot{{}, kNoIndex});
+    }
+    // The vertex at `key`, made `index` when there is none; true when it was made.
+    std::pair<Index, bool> find_or_add(const Key& key, Index index) {
+      const std::size_t mask = slots_.size() - 1;
+      for (std::size_t i = hash(key) & mask;; i = (i + 1) & mask) {
+        Slot& slot = slots_[i];
+        if (slot.index == kNoIndex) {
+          slot = Slot{key, index};
+          return {index, true};
+        }
+        if (slot.key == key) return {slot.index, false};
+      }
+    }
+
+   private:
+    struct Slot {
+      Key key;
+      Index index;
+    };
+    static std::size_t hash(const Key& k) {
+      std::uint64_t h = 0x9e3779b97f4a7c15ull;
+      for (const std::uint32_t x : k) {
+        h ^= x;
+        h *= 0xff51afd7ed558ccdull;
+        h ^= h >> 32;
+      }
       return std::size_t(h);
     }
+    std::vector<Slot> slots_;
   };
 
-  Index weld(const aiVector3D& p, const glm::dmat4& to_world,
-             std::unordered_map<std::array<std::uint32_t, 3>, Index, KeyHash>& welded,
-             TriangleMesh& mesh, const std::string& mesh_name, unsigned v) {
+  Index weld(const aiVector3D& p, const glm::dmat4& to_world, WeldMap& welded, TriangleMesh& mesh,
+             const std::string& mesh_name, unsigned v) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw InputError(name_, "mesh '" + mesh_name + "' vertex " + std::to_string(v),
                        "a coordinate is not a finite number");
@@ -326,8 +372,8 @@ class Flattener {
     std::array<std::uint32_t, 3> key;
     const float xyz[3] = {p.x == 0 ? 0.f : p.x, p.y == 0 ? 0.f : p.y, p.z == 0 ? 0.f : p.z};
     std::memcpy(key.data(), xyz, sizeof xyz);
-    const auto [it, inserted] = welded.try_emplace(key, Index(mesh.positions.size()));
-    if (!inserted) return it->second;
+    const auto [index, inserted] = welded.find_or_add(key, Index(mesh.positions.size()));
+    if (!inserted) return index;
     const glm::dvec4 w = to_world * glm::dvec4(p.x, p.y, p.z, 1.0);
     const glm::dvec3 world = glm::dvec3(w) / (w.w != 0 ? w.w : 1.0);
     constexpr double kMax = std::numeric_limits<float>::max();
@@ -338,7 +384,7 @@ class Flattener {
     if (mesh.positions.size() >= std::size_t(kNoIndex))
       throw InputError(name_, "", "more vertices than Glint can index");
     mesh.positions.push_back(glm::vec3(world));
-    return it->second;
+    return index;
   }
 
   void summarise(LoadedMesh& out) {
