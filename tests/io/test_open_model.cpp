@@ -48,6 +48,24 @@ TEST(OpenModel, OnAnotherThreadGivesTheModelOfADirectOpen) {
   EXPECT_EQ(background->sidecar, sidecar_path_for(background->path));
 }
 
+// Opened on another thread with the curvature left to be read (as Studio opens), the field
+// read on this thread afterwards is the whole field's, vertex for vertex, and it completes.
+TEST(OpenModel, CurvatureOnDemandIsTheWholeFieldWhereverItIsRead) {
+  const auto bear = test::model_path("cgal/bear.off");
+  const auto whole = open_model(bear);
+  std::unique_ptr<LoadedModel> lazy;
+  std::thread worker([&] { lazy = open_model(bear, {}, {}, CurvatureAtOpen::OnDemand); });
+  worker.join();
+  ASSERT_TRUE(lazy && lazy->curvature);
+  EXPECT_TRUE(lazy->curvature->on_demand);
+  for (Index v = 0; v < Index(whole->curvature->principal.size()); v += 101) {
+    ASSERT_EQ(lazy->curvature->at(v).kmax, whole->curvature->principal[v].kmax) << v;
+    ASSERT_EQ(lazy->curvature->at(v).emin, whole->curvature->principal[v].emin) << v;
+  }
+  lazy->curvature->complete();
+  expect_same_model(*whole, *lazy);
+}
+
 TEST(OpenModel, TwoOpensAtOnceShareNothing) {
   const auto bear = test::model_path("cgal/bear.off");
   std::unique_ptr<LoadedModel> first, second;
