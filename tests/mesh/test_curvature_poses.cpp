@@ -236,15 +236,20 @@ TEST(CurvaturePoses, OnDemandGivesTheWholeFieldsBitsWhereverItIsRead) {
 namespace glint {
 namespace {
 
+// The positions waved along x: a pose that bends every part of a torus.
+Array<glm::vec3> bent_along_x(Array<glm::vec3> positions) {
+  for (glm::vec3& p : positions)
+    p.z += 0.3f * std::sin(2.f * p.x);
+  return positions;
+}
+
 // A pose handed from one surface to another of the same mesh (a thread that poses its own
 // surface gives the pose to the one a view draws): the receiving surface answers with the
 // giver's bits, and computes nothing.
 TEST(CurvaturePoses, AnAdoptedPoseIsTheGiversToTheBit) {
   const TriangleMesh torus = test::make_torus(1.0, 0.3, 64, 24);
   Surface giver(torus), taker(torus);
-  Array<glm::vec3> bent = giver.mesh().positions;
-  for (glm::vec3& p : bent)
-    p.z += 0.3f * std::sin(2.f * p.x);
+  const Array<glm::vec3> bent = bent_along_x(torus.positions);
   giver.set_positions(bent, 42);
   giver.curvature({});
   Surface::PoseArrays pose = giver.copy_pose({CurvatureOptions{}});
@@ -285,6 +290,46 @@ TEST(CurvaturePoses, AnAdoptedPoseIsTheGiversToTheBit) {
   other.set_positions(other.mesh().positions, 7);
   EXPECT_THROW(taker.adopt_pose(other.copy_pose({})), std::invalid_argument);
   EXPECT_EQ(taker.mesh().positions, torus.positions);
+}
+
+// A pose handed over without its curvature (a shot with projected layers only) brings the rest
+// pose's neighbourhoods: the view that adopted it evaluates a few vertices of the pose's field
+// on demand with the giver's stencil, to the giver's bits, instead of walking every vertex's
+// ball again (seconds on a character of half a million triangles).
+TEST(CurvaturePoses, AnAdoptedPoseSharesTheStencilItsCurvatureIsEvaluatedOn) {
+  const TriangleMesh torus = test::make_torus(1.0, 0.3, 64, 24);
+  Surface giver(torus), taker(torus);
+  const Array<glm::vec3> bent = bent_along_x(torus.positions);
+  giver.set_positions(bent, 42);
+  const CurvatureField& given = giver.curvature_on_demand({});
+  EXPECT_TRUE(given.on_demand);
+  const std::shared_ptr<const CurvatureStencil> stencil = giver.curvature_stencil({});
+  ASSERT_TRUE(stencil);
+  EXPECT_FALSE(taker.curvature_stencil({}));
+  taker.adopt_pose(giver.copy_pose({}));
+  EXPECT_EQ(taker.curvature_stencil({}), stencil) << "the same stencil, not a copy or a new one";
+  const CurvatureField& read = taker.curvature_on_demand({});
+  EXPECT_TRUE(read.on_demand) << "no curvature came with the pose";
+  for (Index v = 0; v < Index(bent.size()); v += 29) {
+    ASSERT_EQ(read.at(v).kmax, given.at(v).kmax) << v;
+    ASSERT_EQ(read.at(v).kmin, given.at(v).kmin) << v;
+    ASSERT_EQ(read.at(v).emax, given.at(v).emax) << v;
+  }
+  // Options it has no stencil for are built as before.
+  CurvatureOptions wider;
+  wider.radius = 0.2;
+  EXPECT_FALSE(taker.curvature_stencil(wider));
+  EXPECT_EQ(taker.curvature_on_demand(wider).at(5).kmax,
+            giver.curvature_on_demand(wider).at(5).kmax);
+  EXPECT_NE(taker.curvature_stencil(wider), giver.curvature_stencil(wider));
+
+  // A stencil of another mesh is refused.
+  Surface other(test::make_torus(1.0, 0.3, 32, 12));
+  other.set_positions(other.mesh().positions, 7);
+  other.curvature_on_demand({});
+  Surface::PoseArrays foreign = taker.copy_pose({});
+  foreign.stencils = {other.curvature_stencil({})};
+  EXPECT_THROW(taker.adopt_pose(std::move(foreign)), std::invalid_argument);
 }
 
 }  // namespace

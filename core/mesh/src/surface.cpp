@@ -46,11 +46,11 @@ const Array<glm::vec3>& Surface::vertex_normals() const {
 
 Surface::PoseCurvature& Surface::pose_curvature(const CurvatureOptions& options) const {
   for (PoseCurvature& p : pose_curvature_)
-    if (p.stencil.options == options) return p;
-  return pose_curvature_.emplace_back(
-      PoseCurvature{build_curvature_stencil(*rest_positions_, topology(), options,
-                                            rest_mean_edge_length_, &vertex_order()),
-                    {}});
+    if (p.stencil->options == options) return p;
+  return pose_curvature_.emplace_back(PoseCurvature{
+      std::make_shared<const CurvatureStencil>(build_curvature_stencil(
+          *rest_positions_, topology(), options, rest_mean_edge_length_, &vertex_order())),
+      {}});
 }
 
 const CurvatureField& Surface::curvature(const CurvatureOptions& options,
@@ -64,7 +64,7 @@ const CurvatureField& Surface::curvature(const CurvatureOptions& options,
   if (rest_positions_) {
     PoseCurvature& pose = pose_curvature(options);
     // The previous pose's field gives its storage to this one.
-    evaluate_curvature(pose.stencil, mesh_, topology(), face_normals(), vertex_normals(),
+    evaluate_curvature(*pose.stencil, mesh_, topology(), face_normals(), vertex_normals(),
                        pose.spare, progress);
     curvature_.push_back(std::move(pose.spare));
     return curvature_.back();
@@ -86,7 +86,7 @@ const CurvatureField& Surface::curvature_on_demand(const CurvatureOptions& optio
     return curvature_.back();
   }
   PoseCurvature& pose = pose_curvature(options);
-  curvature_.push_back(glint::curvature_on_demand(pose.stencil, mesh_, topology(), face_normals(),
+  curvature_.push_back(glint::curvature_on_demand(*pose.stencil, mesh_, topology(), face_normals(),
                                                   vertex_normals(),
                                                   std::move(pose.spare.principal)));
   return curvature_.back();
@@ -135,7 +135,7 @@ void Surface::begin_pose(Array<glm::vec3>&& positions, std::uint64_t tag) {
   // Each pose's field is evaluated into the storage of the previous pose's.
   for (CurvatureField& field : curvature_)
     for (PoseCurvature& p : pose_curvature_)
-      if (p.stencil.options == field.options) p.spare = std::move(field);
+      if (p.stencil->options == field.options) p.spare = std::move(field);
   curvature_.clear();
 }
 
@@ -154,6 +154,8 @@ Surface::PoseArrays Surface::copy_pose(const std::vector<CurvatureOptions>& curv
   out.clusters = clusters();
   for (const CurvatureOptions& options : curvature)
     out.curvature.push_back(this->curvature(options));
+  for (const PoseCurvature& p : pose_curvature_)
+    out.stencils.push_back(p.stencil);
   return out;
 }
 
@@ -164,6 +166,9 @@ void Surface::adopt_pose(PoseArrays&& pose) {
     throw std::invalid_argument("a pose from another mesh");
   for (const CurvatureField& field : pose.curvature)
     if (field.principal.size() != vertices) throw std::invalid_argument("a pose from another mesh");
+  for (const auto& stencil : pose.stencils)
+    if (stencil && stencil->position.size() != vertices)
+      throw std::invalid_argument("a pose from another mesh");
   std::lock_guard lock(mutex_);
   begin_pose(std::move(pose.positions), pose.tag);
   face_normals_ = std::move(pose.face_normals);
@@ -172,6 +177,17 @@ void Surface::adopt_pose(PoseArrays&& pose) {
   clusters_ = std::move(pose.clusters);
   for (CurvatureField& field : pose.curvature)
     curvature_.push_back(std::move(field));
+  for (std::shared_ptr<const CurvatureStencil>& stencil : pose.stencils)
+    if (stencil && !curvature_stencil(stencil->options))
+      pose_curvature_.push_back(PoseCurvature{std::move(stencil), {}});
+}
+
+std::shared_ptr<const CurvatureStencil> Surface::curvature_stencil(
+    const CurvatureOptions& options) const {
+  std::lock_guard lock(mutex_);
+  for (const PoseCurvature& p : pose_curvature_)
+    if (p.stencil->options == options) return p.stencil;
+  return nullptr;
 }
 
 const Array<glm::vec3>& Surface::rest_positions() const {

@@ -71,6 +71,9 @@ class Surface {
     Array<glm::vec3> positions, face_normals, vertex_normals;
     FaceClusters clusters;
     std::vector<CurvatureField> curvature;  // complete fields, one per options
+    // The neighbourhoods found on the rest pose (shared, never changed): a surface that adopts
+    // a pose needs no stencil of its own to evaluate a pose's curvature on demand.
+    std::vector<std::shared_ptr<const CurvatureStencil>> stencils;
   };
   // Copies of the current pose, its normals and clusters and its curvature for each of
   // `curvature` (computed first where it is not complete).
@@ -78,6 +81,9 @@ class Surface {
   // Moves to `pose` (copied from a surface of the same mesh): after it, every accessor returns
   // what the other surface returned on that pose, and nothing is recomputed.
   void adopt_pose(PoseArrays&& pose);
+  // The stencil later poses' curvature with `options` is evaluated on, once built or adopted
+  // (null before).
+  std::shared_ptr<const CurvatureStencil> curvature_stencil(const CurvatureOptions& options) const;
 
  private:
   void start_pose(Array<glm::vec3>&& positions, std::uint64_t tag);  // under the lock
@@ -101,7 +107,7 @@ class Surface {
   std::uint64_t pose_id_ = 0;
   std::uint64_t pose_tag_ = 0;
   struct PoseCurvature {
-    CurvatureStencil stencil;
+    std::shared_ptr<const CurvatureStencil> stencil;
     CurvatureField spare;  // the last pose's field, whose storage the next one reuses
   };
   mutable std::list<PoseCurvature> pose_curvature_;  // one per options used since
