@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <malloc.h>
 #include <mutex>
 #include <stdexcept>
@@ -190,6 +191,11 @@ struct ToonRenderer::State {
   void upload_layer_textures();
   void update_silhouettes();
   void update_uniforms();
+  void update_culling();
+  // Closed, manifold and oriented outward: from outside, every line of sight meets a front face
+  // before any back face.
+  bool closed = false;
+  bool culling_allowed = true;
   glm::vec3 to_render_frame(const glm::dvec3& world) const { return glm::vec3(world - origin); }
 };
 
@@ -382,6 +388,29 @@ void ToonRenderer::State::update_silhouettes() {
   silhouette_count = edges.size();
 }
 
+void ToonRenderer::State::update_culling() {
+  bool cull = closed && culling_allowed && surface_actor->GetVisibility();
+  if (cull) {
+    // Every corner of the surface's box beyond the near plane: the eye, and every ray's start
+    // on the near plane, lies outside the closed surface.
+    vtkCamera* camera = renderer->GetActiveCamera();
+    double bounds[6], eye[3], dop[3], range[2];
+    surface_actor->GetBounds(bounds);
+    camera->GetPosition(eye);
+    camera->GetDirectionOfProjection(dop);
+    camera->GetClippingRange(range);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int corner = 0; corner < 8; ++corner) {
+      const double c[3] = {bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
+                           bounds[4 + ((corner >> 2) & 1)]};
+      nearest = std::min(
+          nearest, (c[0] - eye[0]) * dop[0] + (c[1] - eye[1]) * dop[1] + (c[2] - eye[2]) * dop[2]);
+    }
+    cull = nearest > range[0];
+  }
+  surface_actor->GetProperty()->SetBackfaceCulling(cull);
+}
+
 void ToonRenderer::State::update_uniforms() {
   vtkUniforms* u = surface_actor->GetShaderProperty()->GetFragmentCustomUniforms();
   vtkUniforms* vu = surface_actor->GetShaderProperty()->GetVertexCustomUniforms();
@@ -548,6 +577,9 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.map_tangent_attributes();
   if (s.draws_halfway_layers()) s.refresh_directions(&curvature);
   s.surface_actor->SetVisibility(true);
+  const MeshTopology& topology = surface.topology();
+  s.closed = topology.boundary_edges == 0 && topology.non_manifold_edges == 0
+             && surface.orientation().non_orientable_patches == 0;
   s.lines->SetPoints(s.polydata->GetPoints());
   // The previous mesh's edges index into points that are gone: no lines until the next frame
   // extracts this mesh's (VTK's bounds of the lines would read and write past the new points).
@@ -643,6 +675,14 @@ void ToonRenderer::set_mask_mode(bool mask) {
   state_->mask = mask;
 }
 
+void ToonRenderer::set_back_face_culling(bool allowed) {
+  state_->culling_allowed = allowed;
+}
+
+bool ToonRenderer::culls_back_faces() const {
+  return state_->surface_actor->GetProperty()->GetBackfaceCulling();
+}
+
 Viewer ToonRenderer::viewer() const {
   return viewer_of(state_->renderer->GetActiveCamera());
 }
@@ -655,6 +695,7 @@ void ToonRenderer::prepare_frame() {
   // Near and far planes follow the camera at every frame: zooming or orbiting after framing
   // must never slice the model (the planes are set only by ResetCamera otherwise).
   state_->renderer->ResetCameraClippingRange();
+  state_->update_culling();
   state_->update_uniforms();
   state_->update_silhouettes();
 }

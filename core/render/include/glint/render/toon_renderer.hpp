@@ -75,6 +75,14 @@ class ToonRenderer {
   // White where a highlight covers the surface, black elsewhere (no silhouettes, black
   // background): the coverage mask.
   void set_mask_mode(bool mask);
+  // Back faces of a closed surface are hidden behind front ones whenever the eye is outside it,
+  // and skipping them roughly halves llvmpipe's cost of a dense mesh. They are culled when the
+  // surface is closed, manifold and oriented outward, and the whole surface lies beyond the near
+  // plane (a camera inside it or a plane cutting it shows its inside as before). Allowed by
+  // default; the picture is the same either way.
+  void set_back_face_culling(bool allowed);
+  // Whether the last frame culled back faces.
+  bool culls_back_faces() const;
 
   // The viewer the camera defines: an eye position (perspective) or the direction towards it.
   Viewer viewer() const;
