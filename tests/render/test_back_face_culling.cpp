@@ -4,15 +4,15 @@
 // face, except where a back face showed through at the rim: there culling leaves the front
 // face. Open surfaces, and cameras inside or cutting a closed one, draw every face as before.
 
-#include <algorithm>
-#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <vtkCamera.h>
 
 #include "glint/io/mesh_io.hpp"
 
+#include "image_compare.hpp"
 #include "models.hpp"
 #include "scene_fixture.hpp"
 #include "shapes.hpp"
@@ -22,17 +22,16 @@ namespace {
 
 constexpr int kSize = 240;
 
-bool differs(const Image& a, const Image& b, int x, int y) {
-  const std::uint8_t *p = a.pixel(x, y), *q = b.pixel(x, y);
-  for (int k = 0; k < 3; ++k)
-    if (std::abs(int(p[k]) - int(q[k])) > 16) return true;
-  return false;
-}
-
-// Within the comparison's tolerance of black (the background these tests set).
-bool is_black(const Image& image, int x, int y) {
-  const std::uint8_t* p = image.pixel(x, y);
-  return p[0] <= 16 && p[1] <= 16 && p[2] <= 16;
+// Pixels of [x0, x1) × [y0, y1), every `step`-th in each direction, that are not black (the
+// background these tests set) within the comparison's tolerance of 16.
+int drawn_pixels(const Image& image, int x0, int y0, int x1, int y1, int step = 1) {
+  int drawn = 0;
+  for (int y = y0; y < y1; y += step)
+    for (int x = x0; x < x1; x += step) {
+      const std::uint8_t* p = image.pixel(x, y);
+      drawn += p[0] > 16 || p[1] > 16 || p[2] > 16 ? 1 : 0;
+    }
+  return drawn;
 }
 
 struct View {
@@ -52,14 +51,6 @@ std::vector<View> views(const BoundingBox& box) {
 }
 
 class ClosedModels : public ::testing::TestWithParam<const char*> {};
-
-int pixels_differing(const Image& a, const Image& b) {
-  int n = 0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x)
-      n += differs(a, b, x, y) ? 1 : 0;
-  return n;
-}
 
 // Without silhouettes the depth test alone decides, and from outside a front face is always
 // nearer than any back face on the same line of sight: the pictures are the same. With them,
@@ -84,10 +75,10 @@ TEST_P(ClosedModels, LookAsWithEveryFaceDrawn) {
       r.scene.set_back_face_culling(false);
       const Image every_face = r.render();
       EXPECT_FALSE(r.scene.culls_back_faces());
-      const int different = pixels_differing(culled, every_face);
+      const std::size_t different = compare_images(culled, every_face, 16).failing_pixels;
       // Without lines a pixel or two may tie (VTK's own coincident-topology offset of one
       // slope); with them, specks of at most a fifth of a percent.
-      EXPECT_LE(different, lines ? kSize * kSize / 500 : kSize * kSize / 10000)
+      EXPECT_LE(different, std::size_t(lines ? kSize * kSize / 500 : kSize * kSize / 10000))
           << different << " pixels differ";
     }
   }
@@ -119,11 +110,9 @@ TEST(BackFaceCulling, AnOpenSurfaceShowsItsInside) {
   const Image image = r.render();
   EXPECT_FALSE(r.scene.culls_back_faces());
   // The middle of the picture looks into the hole onto the inside of the bowl, not through it.
-  int inside = 0;
-  for (int y = kSize / 2 - 10; y < kSize / 2 + 10; ++y)
-    for (int x = kSize / 2 - 10; x < kSize / 2 + 10; ++x)
-      inside += is_black(image, x, y) ? 0 : 1;
-  EXPECT_EQ(inside, 400) << "the inside is drawn where the hole is";
+  const int c = kSize / 2;
+  EXPECT_EQ(drawn_pixels(image, c - 10, c - 10, c + 10, c + 10), 400)
+      << "the inside is drawn where the hole is";
 }
 
 // The eye inside a closed sphere: every face it sees is a back face, and all are drawn.
@@ -141,11 +130,8 @@ TEST(BackFaceCulling, ACameraInsideAClosedSurfaceSeesItsInside) {
   r.scene.set_back_face_culling(true);
   const Image image = r.render();
   EXPECT_FALSE(r.scene.culls_back_faces());
-  int drawn = 0;
-  for (int y = 0; y < kSize; y += 4)
-    for (int x = 0; x < kSize; x += 4)
-      drawn += is_black(image, x, y) ? 0 : 1;
-  EXPECT_EQ(drawn, (kSize / 4) * (kSize / 4)) << "the sphere's inside fills the view";
+  EXPECT_EQ(drawn_pixels(image, 0, 0, kSize, kSize, 4), (kSize / 4) * (kSize / 4))
+      << "the sphere's inside fills the view";
   // Backed out until the sphere lies wholly beyond the near plane, it is culled again.
   camera->SetPosition(0.0, 0.0, 60.0);
   camera->SetFocalPoint(0.0, 0.0, 0.0);

@@ -79,7 +79,8 @@ class ToonRenderer {
   // and skipping them roughly halves llvmpipe's cost of a dense mesh. They are culled when the
   // surface is closed, manifold and oriented outward, and the whole surface lies beyond the near
   // plane (a camera inside it or a plane cutting it shows its inside as before). Allowed by
-  // default; the picture is the same either way.
+  // default; the picture is the same either way, less the specks where the lines' depth step
+  // let a back face through at the rim.
   void set_back_face_culling(bool allowed);
   // Whether the last frame culled back faces.
   bool culls_back_faces() const;
