@@ -129,16 +129,33 @@ void BM_StudioStillFrame(benchmark::State& state) {
   state.counters["first_frame_ms"] = scene.first_frame_ms;
 }
 
+// What the steps' maximal-intensity searches cost: milliseconds and faces solved per step.
+struct SearchCounters {
+  int steps = 0;
+  double ms = 0, solved = 0;
+  void add(const ui::FrameStats& stats) {
+    ++steps;
+    ms += stats.search_ms;
+    solved += double(stats.solved);
+  }
+  void report(benchmark::State& state) const {
+    state.counters["search_ms"] = ms / std::max(1, steps);
+    state.counters["faces_solved"] = solved / std::max(1, steps);
+  }
+};
+
 // An orbit step: the camera turns 2° about the focal point, as a left drag does (new
 // silhouettes, a new search for the new viewer).
 void BM_StudioOrbitFrame(benchmark::State& state) {
   StudioScene scene(int(state.range(0)));
   ui::StudioViewport& v = *scene.viewport;
-  int step = 0;
+  SearchCounters search;
   for (auto _ : state) {
-    v.scene().renderer().camera()->Azimuth((step++ / 10) % 2 ? -2.0 : 2.0);
+    v.scene().renderer().camera()->Azimuth((search.steps / 10) % 2 ? -2.0 : 2.0);
     render_and_read(v);
+    search.add(v.scene().stats());
   }
+  search.report(state);
 }
 
 // A light drag step: the light turns 1° a frame, one merged edit (a new search).
@@ -146,13 +163,15 @@ void BM_StudioLightFrame(benchmark::State& state) {
   StudioScene scene(int(state.range(0)));
   ui::StudioViewport& v = *scene.viewport;
   scene.document.begin_interaction();
-  int step = 0;
+  SearchCounters search;
   for (auto _ : state) {
-    const double a = 0.3 * std::sin(double(step++) * std::numbers::pi / 90.0);
+    const double a = 0.3 * std::sin(double(search.steps) * std::numbers::pi / 90.0);
     const glm::vec3 l = glm::normalize(glm::vec3(0.4f + float(a), 0.6f, 1.f));
     scene.document.edit("Move Light", [&](HighlightDocument& d) { d.light.vector = l; });
     render_and_read(v);
+    search.add(v.scene().stats());
   }
+  search.report(state);
   scene.document.end_interaction();
 }
 

@@ -173,6 +173,32 @@ TEST(HighlightSolver, LayersWithoutAnchorsShowDifferentMaxima) {
   EXPECT_EQ(anchored[0].maximum.face, solved[1].maximum.face);
 }
 
+// Layers searching the same region under the same light share one search: the faces
+// searched are those of the distinct regions, and each layer's maximum is the one it finds
+// alone.
+TEST(HighlightSolver, LayersWithTheSameRegionShareOneSearch) {
+  auto faces_searched = [](const std::vector<HighlightLayer>& layers) {
+    Scene alone;
+    alone.document.layers = layers;
+    alone.solver.solve(alone.document, alone.viewer);
+    return alone.solver.stats().faces;
+  };
+  const std::size_t whole = faces_searched({HighlightLayer{}});
+  const std::size_t first = faces_searched({layer_on_component(0)});
+  ASSERT_GT(whole, first);
+  Scene scene;
+  scene.document.layers = {HighlightLayer{}, layer_on_component(0), HighlightLayer{},
+                           layer_on_component(0)};
+  const auto solved = scene.solver.solve(scene.document, scene.viewer);
+  EXPECT_EQ(scene.solver.stats().faces, whole + first);
+  ASSERT_TRUE(solved[1].found && solved[3].found);
+  EXPECT_LT(glm::length(solved[1].frame.center - scene.expected_on({0, 0, 0})), 0.02f);
+  EXPECT_EQ(solved[3].maximum.face, solved[1].maximum.face);  // nothing else on that sphere
+  // The two whole-model layers still take the two spheres, one each.
+  ASSERT_TRUE(solved[0].found && solved[2].found);
+  EXPECT_NE(solved[0].frame.center.x > 2.f, solved[2].frame.center.x > 2.f);
+}
+
 // On the cow (a real model with many maxima), the default document's layers never put their
 // stars on one another, from several views.
 TEST(HighlightSolver, TwoLayersOnTheCowDoNotOverlap) {

@@ -119,10 +119,19 @@ void HighlightSolver::search(std::size_t i, const HighlightLayer& l,
                              const Illumination& illumination,
                              const std::optional<glm::dvec3>& near, double sigma, double radius) {
   LayerSearch& s = searches_[i];
-  if (s.valid && s.illumination == illumination && s.region == l.region && s.near == near
-      && s.sigma == sigma && s.radius == radius)
-    return;
+  if (s.answers(illumination, l.region, near, sigma, radius)) return;
   const auto start = std::chrono::steady_clock::now();
+  // Layers before this one are up to date: one with the same inputs already holds the answer
+  // (two layers on the whole surface, say), and its frames are the ones this one would build.
+  for (std::size_t k = 0; k < i; ++k)
+    if (searches_[k].answers(illumination, l.region, near, sigma, radius)) {
+      s = searches_[k];
+      stats_.search_ms +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      stats_.searched = true;
+      return;
+    }
   MaximaOptions options;
   options.face_mask = mask_for(i, l.region);
   s.maxima.clear();

@@ -74,6 +74,10 @@ class HighlightSolver {
     std::vector<IntensityMaximum> maxima;
     std::vector<glm::vec2> sizes;                       // their footprints, estimated
     std::vector<std::optional<ProjectorFrame>> frames;  // built when chosen
+    bool answers(const Illumination& i, const LayerRegion& r, const std::optional<glm::dvec3>& n,
+                 double s, double rad) const {
+      return valid && illumination == i && region == r && near == n && sigma == s && radius == rad;
+    }
   };
   void search(std::size_t layer, const HighlightLayer& l, const Illumination& illumination,
               const std::optional<glm::dvec3>& near, double sigma, double radius);
