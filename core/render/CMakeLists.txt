@@ -7,7 +7,10 @@ set(GLINT_SHADERS
   ${PROJECT_SOURCE_DIR}/resources/shaders/toon_vertex_dec.glsl
   ${PROJECT_SOURCE_DIR}/resources/shaders/toon_vertex_impl.glsl
   ${PROJECT_SOURCE_DIR}/resources/shaders/toon_fragment_dec.glsl
-  ${PROJECT_SOURCE_DIR}/resources/shaders/toon_fragment_impl.glsl)
+  ${PROJECT_SOURCE_DIR}/resources/shaders/toon_fragment_impl.glsl
+  ${PROJECT_SOURCE_DIR}/resources/shaders/silhouette_line_geometry.glsl
+  ${PROJECT_SOURCE_DIR}/resources/shaders/silhouette_line_fragment_dec.glsl
+  ${PROJECT_SOURCE_DIR}/resources/shaders/silhouette_line_fragment_impl.glsl)
 set(GLINT_SHADER_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp)
 string(REPLACE ";" "|" GLINT_SHADER_LIST "${GLINT_SHADERS}")
 add_custom_command(

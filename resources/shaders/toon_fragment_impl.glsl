@@ -46,8 +46,9 @@
     glintColor = vec3(glintCovered > 0.5 ? 1.0 : 0.0);
   }
   gl_FragData[0] = vec4(glintColor, 1.0);
-  // A silhouette line of width w lies half over the surface beside the rim, where the surface
-  // rises towards the viewer by about one depth slope per pixel: stepping back by w/2 + 1
-  // slopes keeps the line's inner half in front. Faces seen head-on (slope near 0) do not move,
-  // so lines behind them stay hidden.
+  // A silhouette line of width w lies half over the surface beside the rim. A curved surface
+  // t pixels inside its rim stands in front of it by twice t of its depth slopes there (on a
+  // sphere of radius R pixels: sqrt(2Rt) against a slope of sqrt(R/2t)), so stepping back by
+  // w + 1 slopes keeps the line's inner half (t ≤ w/2) in front. Faces seen head-on (slope near
+  // 0) do not move, so lines behind them stay hidden.
   gl_FragDepth = min(gl_FragCoord.z + glintLineReach * fwidth(gl_FragCoord.z), 1.0);

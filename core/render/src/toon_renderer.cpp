@@ -41,6 +41,9 @@ extern const char* const toon_vertex_dec;
 extern const char* const toon_vertex_impl;
 extern const char* const toon_fragment_dec;
 extern const char* const toon_fragment_impl;
+extern const char* const silhouette_line_geometry;
+extern const char* const silhouette_line_fragment_dec;
+extern const char* const silhouette_line_fragment_impl;
 }  // namespace shaders
 
 namespace {
@@ -96,15 +99,9 @@ struct ToonRenderer::State {
   vtkNew<vtkOpenGLPolyDataMapper> surface_mapper;
   vtkSmartPointer<vtkPolyData> polydata;
   vtkNew<vtkActor> lines_actor;
+  // Drawn as capsules (silhouette_line_geometry.glsl): GL wide lines are rectangles, and where
+  // two meet at an angle their outer corners leave a notch (a background speck at 4K).
   vtkNew<vtkOpenGLPolyDataMapper> lines_mapper;
-  // Round dots of the line width at the lines' ends: GL wide lines are rectangles, and where two
-  // meet at an angle their outer corners leave a notch (a background speck at 4K).
-  vtkNew<vtkPolyData> joints;
-  vtkNew<vtkActor> joints_actor;
-  vtkNew<vtkOpenGLPolyDataMapper> joints_mapper;
-  std::vector<std::uint32_t> joint_stamps;  // per vertex: the extraction that last listed it
-  std::uint32_t joint_stamp = 0;
-  std::vector<Index> joint_ends;  // reused between extractions
   vtkNew<vtkPolyData> lines;
   vtkSmartPointer<vtkTexture> ramp_texture = make_texture(false);
   std::array<vtkSmartPointer<vtkTexture>, kMaxRenderLayers> layer_textures;
@@ -342,7 +339,6 @@ void ToonRenderer::State::upload_regions() {
 void ToonRenderer::State::update_silhouettes() {
   const bool visible = style.enabled && !mask && silhouettes;
   lines_actor->SetVisibility(visible);
-  joints_actor->SetVisibility(visible);
   if (!visible) return;
   vtkCamera* camera = renderer->GetActiveCamera();
   // Keyed on the viewer, not the camera's modification time: zooming, the clipping planes
@@ -364,27 +360,6 @@ void ToonRenderer::State::update_silhouettes() {
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, connectivity);
   lines->SetLines(cells);
-  // Each line end once: a vertex is stamped with this extraction's number when first seen.
-  ++joint_stamp;
-  joint_ends.clear();
-  for (const glm::uvec2& e : edges)
-    for (const Index v : {e.x, e.y})
-      if (joint_stamps[v] != joint_stamp) {
-        joint_stamps[v] = joint_stamp;
-        joint_ends.push_back(v);
-      }
-  const std::vector<Index>& ends = joint_ends;
-  vtkNew<vtkIdTypeArray> point_offsets, point_ids;
-  point_offsets->SetNumberOfValues(vtkIdType(ends.size() + 1));
-  point_ids->SetNumberOfValues(vtkIdType(ends.size()));
-  for (std::size_t k = 0; k < ends.size(); ++k) {
-    point_offsets->SetValue(vtkIdType(k), vtkIdType(k));
-    point_ids->SetValue(vtkIdType(k), vtkIdType(ends[k]));
-  }
-  point_offsets->SetValue(vtkIdType(ends.size()), vtkIdType(ends.size()));
-  vtkNew<vtkCellArray> verts;
-  verts->SetData(point_offsets, point_ids);
-  joints->SetVerts(verts);
   silhouette_count = edges.size();
 }
 
@@ -426,9 +401,17 @@ void ToonRenderer::State::update_uniforms() {
   u->SetUniform4f("glintViewer", viewer4);
   u->SetUniform3f("glintBaseColor", &base_color.x);
   u->SetUniformi("glintMaskMode", mask ? 1 : 0);
-  // How many depth slopes the surface steps back for the silhouette lines (the shader's end).
-  u->SetUniformf("glintLineReach", style.enabled ? 0.5f * style.width + 1.f : 0.f);
+  // How many depth slopes the surface steps back for the silhouette lines (the shader's end
+  // says why w + 1).
+  u->SetUniformf("glintLineReach", style.enabled ? style.width + 1.f : 0.f);
   u->SetUniformi("glintTangentMode", tangent_source == TangentSource::Given ? 1 : 0);
+  // The silhouette capsules are laid out in pixels of the viewport this frame draws into.
+  vtkUniforms* lines_u = lines_actor->GetShaderProperty()->GetGeometryCustomUniforms();
+  const int* viewport = renderer->GetSize();
+  const float half_viewport[2] = {0.5f * float(std::max(1, viewport[0])),
+                                  0.5f * float(std::max(1, viewport[1]))};
+  lines_u->SetUniform2f("glintViewportHalf", half_viewport);
+  lines_u->SetUniformf("glintLineRadius", 0.5f * style.width);
   glm::vec3 ref = reference;
   if (!fixed_reference) {
     double dop[3], up[3];
@@ -518,17 +501,17 @@ ToonRenderer::ToonRenderer() : state_(std::make_unique<State>()) {
   s.lines_mapper->SetInputData(s.lines);
   s.lines_actor->GetProperty()->LightingOff();
   s.lines_actor->SetVisibility(false);
-  s.joints_actor->SetMapper(s.joints_mapper);
-  s.joints_mapper->ScalarVisibilityOff();
-  s.joints_mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
-  s.joints_mapper->SetInputData(s.joints);
-  s.joints_actor->GetProperty()->LightingOff();
-  s.joints_actor->GetProperty()->RenderPointsAsSpheresOn();
-  s.joints_actor->SetVisibility(false);
+  vtkShaderProperty* lines_shaders = s.lines_actor->GetShaderProperty();
+  lines_shaders->SetGeometryShaderCode(shaders::silhouette_line_geometry);
+  lines_shaders->AddFragmentShaderReplacement(
+      "//VTK::Clip::Dec", true,
+      std::string("//VTK::Clip::Dec\n") + shaders::silhouette_line_fragment_dec, false);
+  lines_shaders->AddFragmentShaderReplacement(
+      "//VTK::Clip::Impl", true,
+      std::string("//VTK::Clip::Impl\n") + shaders::silhouette_line_fragment_impl, false);
   s.renderer->SetBackgroundAlpha(1.0);
   s.renderer->AddActor(s.surface_actor);
   s.renderer->AddActor(s.lines_actor);
-  s.renderer->AddActor(s.joints_actor);
   s.surface_actor->SetVisibility(false);
   set_ramp(builtin_ramp("two-band"));
   set_silhouettes(s.style);
@@ -562,7 +545,6 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.polydata = detail::make_polydata(surface.mesh(), surface.vertex_normals(), s.origin);
   s.surface_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
   s.lines_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
-  s.joints_actor->SetPosition(s.origin.x, s.origin.y, s.origin.z);
   s.size = glm::length(glm::dvec3(box.max) - glm::dvec3(box.min));
   s.pose_id = surface.pose_id();
   s.curvature_options = curvature.options;
@@ -584,10 +566,6 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   // The previous mesh's edges index into points that are gone: no lines until the next frame
   // extracts this mesh's (VTK's bounds of the lines would read and write past the new points).
   s.lines->SetLines(vtkNew<vtkCellArray>());
-  s.joints->SetPoints(s.polydata->GetPoints());
-  s.joints->SetVerts(vtkNew<vtkCellArray>());
-  s.joint_stamps.assign(surface.mesh().vertex_count(), 0);
-  s.joint_stamp = 0;
   s.silhouette_count = 0;
   s.make_silhouettes();
   s.regions_uploaded = false;  // one texel per face of this mesh
@@ -663,9 +641,9 @@ void ToonRenderer::set_silhouettes(const SilhouetteStyle& style) {
                                 || style.crease_angle_degrees != s.style.crease_angle_degrees;
   s.style = style;
   s.lines_actor->GetProperty()->SetColor(style.color.x, style.color.y, style.color.z);
-  s.lines_actor->GetProperty()->SetLineWidth(style.width);
-  s.joints_actor->GetProperty()->SetColor(style.color.x, style.color.y, style.color.z);
-  s.joints_actor->GetProperty()->SetPointSize(style.width);
+  // The width is the capsules' (a uniform); a GL line width above one would only make VTK
+  // look for wide-line support it does not need here.
+  s.lines_actor->GetProperty()->SetLineWidth(1.f);
 
   if (topology_changed && s.surface) s.make_silhouettes();
   s.silhouettes_dirty = true;
