@@ -15,6 +15,7 @@ glint_core_room(highlights
     src/maximal_intensity.cpp
     src/maximum_face_solve.cpp
     src/projector.cpp
+    src/silhouette_chains.cpp
     src/silhouette_edges.cpp
     src/toon_ramp.cpp
   LINKS PUBLIC glint::mesh glint::animation PRIVATE OpenMP::OpenMP_CXX)

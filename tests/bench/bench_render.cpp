@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -21,6 +22,7 @@
 #include "glint/character/clip_poses.hpp"
 #include "glint/highlights/maximal_intensity.hpp"
 #include "glint/highlights/projector.hpp"
+#include "glint/highlights/silhouette_chains.hpp"
 #include "glint/io/mesh_io.hpp"
 #include "glint/io/mesh_report.hpp"
 #include "glint/mesh/elapsed.hpp"
@@ -95,6 +97,7 @@ void BM_FrameGlint(benchmark::State& state) {
     window.window()->WaitForCompletion();
   }
   state.counters["silhouette_edges"] = double(scene.silhouette_edge_count());
+  state.counters["segments"] = double(scene.silhouette_segment_count());
   state.counters["faces"] = double(s.mesh().face_count());
 }
 
@@ -135,6 +138,34 @@ void BM_SilhouetteGlint(benchmark::State& state) {
   for (auto _ : state)
     edges = extractor.extract(Viewer::perspective(orbit(frame++, box))).size();
   state.counters["edges"] = double(edges);
+}
+
+// The extracted edges joined into chains and simplified to a quarter pixel, as the renderer
+// draws them at 1280×720 (the model filling about two thirds of the height), the camera
+// orbiting; the extraction is outside the timing.
+void BM_SilhouetteChains(benchmark::State& state) {
+  const Surface& s = surface_for(state.range(0));
+  SilhouetteExtractor extractor(s.mesh(), s.topology(), s.face_normals());
+  SilhouetteChains chains;
+  const BoundingBox box = bounding_box(s.mesh());
+  std::int64_t frame = 0;
+  std::size_t edges = 0, segments = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const glm::vec3 eye = orbit(frame++, box);
+    const Array<glm::uvec2>& extracted = extractor.extract(Viewer::perspective(eye));
+    ScreenMapping mapping;
+    mapping.world_to_eye =
+        glm::lookAt(glm::dvec3(eye), glm::dvec3(0.5f * (box.min + box.max)), glm::dvec3(0, 1, 0));
+    mapping.perspective = true;
+    // 2 diagonals away, the model's diagonal over about 0.7 of 720 pixels.
+    mapping.pixels_per_unit = 2.0 * 0.7 * kHeight;
+    state.ResumeTiming();
+    edges = extracted.size();
+    segments = chains.simplify(extracted, s.mesh().positions, mapping).size();
+  }
+  state.counters["edges"] = double(edges);
+  state.counters["segments"] = double(segments);
 }
 
 void BM_SilhouetteVtk(benchmark::State& state) {
@@ -221,6 +252,7 @@ BENCHMARK(BM_FrameGlint)
 BENCHMARK(BM_FrameVtkPhong)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_SilhouetteGlint)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SilhouetteVtk)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SilhouetteChains)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace glint::bench

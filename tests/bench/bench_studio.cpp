@@ -125,6 +125,10 @@ void BM_StudioStillFrame(benchmark::State& state) {
   StudioScene scene(int(state.range(0)));
   for (auto _ : state)
     render_and_read(*scene.viewport);
+  state.counters["silhouette_edges"] =
+      double(scene.viewport->scene().renderer().silhouette_edge_count());
+  state.counters["segments"] =
+      double(scene.viewport->scene().renderer().silhouette_segment_count());
   state.counters["open_ms"] = scene.open_ms;
   state.counters["first_frame_ms"] = scene.first_frame_ms;
 }

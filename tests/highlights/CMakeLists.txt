@@ -8,4 +8,5 @@ glint_core_tests(glint_highlights_tests
   test_maxima_nearest.cpp
   test_maxima_lit_and_seen.cpp
   test_projector.cpp
+  test_silhouette_chains.cpp
 )

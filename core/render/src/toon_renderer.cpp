@@ -18,9 +18,11 @@
 #include <vtkCellArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkOpenGLVertexBufferObject.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -29,6 +31,7 @@
 #include <vtkUniforms.h>
 
 #include "glint/highlights/direction_field.hpp"
+#include "glint/highlights/silhouette_chains.hpp"
 #include "glint/io/mesh_report.hpp"
 #include "glint/render/highlight_textures.hpp"
 
@@ -81,6 +84,27 @@ const Image& default_disc() {
 
 // The viewer a VTK camera defines: the eye for perspective, the direction towards it for
 // parallel projection.
+// World to the renderer's pixels, as silhouette chains are simplified in.
+ScreenMapping screen_mapping(vtkRenderer* renderer) {
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const int* size = renderer->GetSize();
+  const double height = std::max(1, size[1]), width = std::max(1, size[0]);
+  ScreenMapping m;
+  vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      m.world_to_eye[c][r] = view->GetElement(r, c);
+  m.perspective = !camera->GetParallelProjection();
+  if (m.perspective) {
+    const double half_angle = 0.5 * camera->GetViewAngle() * 3.14159265358979323846 / 180.0;
+    const double across = camera->GetUseHorizontalViewAngle() ? width : height;
+    m.pixels_per_unit = 0.5 * across / std::tan(half_angle);
+  } else {
+    m.pixels_per_unit = 0.5 * height / std::max(camera->GetParallelScale(), 1e-300);
+  }
+  return m;
+}
+
 Viewer viewer_of(vtkCamera* camera) {
   double p[3], f[3];
   camera->GetPosition(p);
@@ -129,7 +153,25 @@ struct ToonRenderer::State {
   SilhouetteStyle style;
   Viewer silhouette_viewer;  // the viewer the current edges were extracted for
   bool silhouettes_dirty = true;
+  const Array<glm::uvec2>* silhouette_edges = nullptr;  // the extractor's, for that viewer
   std::size_t silhouette_count = 0;
+  // What the drawn segments depend on beyond the viewer: the view direction (perspective) and
+  // the size of a pixel. Panning and rolling move the picture rigidly and keep them.
+  struct ChainKey {
+    Viewer viewer;
+    glm::dvec3 direction{0.0};
+    double pixels_per_unit = 0;
+    float tolerance = 0;
+    bool operator==(const ChainKey&) const = default;
+  };
+  ChainKey chain_key;
+  SilhouetteChains chains;
+  std::size_t segment_count = 0;
+  // Per mesh vertex: the lines' own index for it, valid where stamped with the current drawing.
+  std::vector<std::uint32_t> line_point_stamps;
+  std::vector<Index> line_point_index;
+  std::uint32_t line_point_stamp = 0;
+  std::vector<float> line_points;
 
   Light light = Light::directional({0.4f, 0.6f, 1.f});
   glm::vec3 base_color{0.93f, 0.78f, 0.66f};
@@ -344,23 +386,57 @@ void ToonRenderer::State::update_silhouettes() {
   // Keyed on the viewer, not the camera's modification time: zooming, the clipping planes
   // and the view angle change the camera but not which edges are silhouettes.
   const Viewer viewer = viewer_of(camera);
-  if (!silhouettes_dirty && viewer == silhouette_viewer) return;
-  silhouette_viewer = viewer;
-  silhouettes_dirty = false;
-  const Array<glm::uvec2>& edges = silhouettes->extract(viewer);
+  const bool extract = silhouettes_dirty || !(viewer == silhouette_viewer);
+  if (extract) {
+    silhouette_viewer = viewer;
+    silhouettes_dirty = false;
+    silhouette_edges = &silhouettes->extract(viewer);
+    silhouette_count = silhouette_edges->size();
+  }
+  const ScreenMapping mapping = screen_mapping(renderer);
+  ChainKey key{viewer, glm::dvec3(0.0), mapping.pixels_per_unit, style.simplify_px};
+  if (mapping.perspective) camera->GetDirectionOfProjection(&key.direction.x);
+  if (!extract && key == chain_key) return;
+  chain_key = key;
+  ChainSimplification simplification;
+  simplification.tolerance_px = style.simplify_px;
+  const Array<glm::uvec2>& edges =
+      style.simplify_px > 0.f
+          ? chains.simplify(*silhouette_edges, surface->mesh().positions, mapping, simplification)
+          : *silhouette_edges;
+  // The lines carry only the vertices they use: llvmpipe's vertex stage runs over an indexed
+  // draw's whole index range, which the mesh's points would make every vertex of the mesh.
+  ++line_point_stamp;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
   vtkNew<vtkIdTypeArray> offsets, connectivity;
   offsets->SetNumberOfValues(vtkIdType(edges.size() + 1));
   connectivity->SetNumberOfValues(vtkIdType(2 * edges.size()));
+  const float* mesh_points = static_cast<const float*>(polydata->GetPoints()->GetVoidPointer(0));
+  std::vector<float>& local = line_points;
+  local.clear();
+  auto local_index = [&](Index v) {
+    if (line_point_stamps[v] != line_point_stamp) {
+      line_point_stamps[v] = line_point_stamp;
+      line_point_index[v] = Index(local.size() / 3);
+      local.insert(local.end(), mesh_points + 3 * std::size_t(v),
+                   mesh_points + 3 * std::size_t(v) + 3);
+    }
+    return vtkIdType(line_point_index[v]);
+  };
   for (std::size_t e = 0; e < edges.size(); ++e) {
     offsets->SetValue(vtkIdType(e), vtkIdType(2 * e));
-    connectivity->SetValue(vtkIdType(2 * e), edges[e].x);
-    connectivity->SetValue(vtkIdType(2 * e + 1), edges[e].y);
+    connectivity->SetValue(vtkIdType(2 * e), local_index(edges[e].x));
+    connectivity->SetValue(vtkIdType(2 * e + 1), local_index(edges[e].y));
   }
   offsets->SetValue(vtkIdType(edges.size()), vtkIdType(2 * edges.size()));
+  points->SetNumberOfPoints(vtkIdType(local.size() / 3));
+  std::copy(local.begin(), local.end(), static_cast<float*>(points->GetVoidPointer(0)));
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, connectivity);
+  lines->SetPoints(points);
   lines->SetLines(cells);
-  silhouette_count = edges.size();
+  segment_count = edges.size();
 }
 
 void ToonRenderer::State::update_culling() {
@@ -562,11 +638,15 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   const MeshTopology& topology = surface.topology();
   s.closed = topology.boundary_edges == 0 && topology.non_manifold_edges == 0
              && surface.orientation().non_orientable_patches == 0;
-  s.lines->SetPoints(s.polydata->GetPoints());
+  s.lines->SetPoints(vtkNew<vtkPoints>());
+  s.line_point_stamps.assign(surface.mesh().vertex_count(), 0);
+  s.line_point_index.assign(surface.mesh().vertex_count(), 0);
+  s.line_point_stamp = 0;
   // The previous mesh's edges index into points that are gone: no lines until the next frame
   // extracts this mesh's (VTK's bounds of the lines would read and write past the new points).
   s.lines->SetLines(vtkNew<vtkCellArray>());
-  s.silhouette_count = 0;
+  s.silhouette_count = s.segment_count = 0;
+  s.silhouette_edges = nullptr;
   s.make_silhouettes();
   s.regions_uploaded = false;  // one texel per face of this mesh
   s.upload_regions();
@@ -667,6 +747,10 @@ Viewer ToonRenderer::viewer() const {
 
 std::size_t ToonRenderer::silhouette_edge_count() const {
   return state_->lines_actor->GetVisibility() ? state_->silhouette_count : 0;
+}
+
+std::size_t ToonRenderer::silhouette_segment_count() const {
+  return state_->lines_actor->GetVisibility() ? state_->segment_count : 0;
 }
 
 void ToonRenderer::prepare_frame() {

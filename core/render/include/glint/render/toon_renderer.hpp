@@ -28,6 +28,9 @@ struct SilhouetteStyle {
   glm::vec3 color{0.09f, 0.07f, 0.08f};
   bool border_edges = true;
   float crease_angle_degrees = 0.f;  // 0: no creases
+  // Runs of edges drawn as one segment where it passes this close to them on screen (pixels);
+  // 0 draws every edge (silhouette_chains.hpp).
+  float simplify_px = 0.25f;
 };
 
 enum class TangentSource {
@@ -87,8 +90,9 @@ class ToonRenderer {
 
   // The viewer the camera defines: an eye position (perspective) or the direction towards it.
   Viewer viewer() const;
-  // Silhouette edges drawn in the last frame.
+  // Silhouette edges shown in the last frame, and the segments that drew them.
   std::size_t silhouette_edge_count() const;
+  std::size_t silhouette_segment_count() const;
   // Uniforms and silhouettes for the current camera; runs automatically before each render.
   void prepare_frame();
 
