@@ -10,11 +10,18 @@
 namespace glint {
 namespace {
 
-double distance_to_segment(const glm::dvec3& q, const glm::dvec3& a, const glm::dvec3& b) {
-  const glm::dvec3 ab = b - a;
+// Whether every point strictly between a and b lies within `tolerance` of the segment a–b.
+bool run_fits(const glm::dvec3* points, std::size_t a, std::size_t b, double tolerance) {
+  const glm::dvec3 ab = points[b] - points[a];
   const double length2 = glm::dot(ab, ab);
-  const double t = length2 > 0.0 ? std::clamp(glm::dot(q - a, ab) / length2, 0.0, 1.0) : 0.0;
-  return glm::length(q - (a + t * ab));
+  const double tolerance2 = tolerance * tolerance;
+  for (std::size_t i = a + 1; i < b; ++i) {
+    const glm::dvec3 aq = points[i] - points[a];
+    const double t = length2 > 0.0 ? std::clamp(glm::dot(aq, ab) / length2, 0.0, 1.0) : 0.0;
+    const glm::dvec3 off = aq - t * ab;
+    if (glm::dot(off, off) > tolerance2) return false;
+  }
+  return true;
 }
 
 // One chain (silhouette vertex numbers) simplified into `out`. `eye` holds the eye-space
@@ -49,13 +56,9 @@ void simplify_chain(const Index* chain, std::size_t n, const std::vector<glm::dv
   std::size_t a = 0;
   while (a + 1 < n) {
     std::size_t b = a + 1;
-    while (b + 1 < n && b + 1 - a <= std::size_t(options.max_run)) {
-      bool fits = true;
-      for (std::size_t i = a + 1; i <= b && fits; ++i)
-        fits = distance_to_segment(screen[i], screen[a], screen[b + 1]) <= options.tolerance_px;
-      if (!fits) break;
+    while (b + 1 < n && b + 1 - a <= std::size_t(options.max_run)
+           && run_fits(screen.data(), a, b + 1, options.tolerance_px))
       ++b;
-    }
     out.push_back({chain[a], chain[b]});
     a = b;
   }
@@ -69,24 +72,23 @@ const Array<glm::uvec2>& SilhouetteChains::simplify(const Array<glm::uvec2>& edg
                                                     const ChainSimplification& options) {
   result_.clear();
   // The silhouette's vertices numbered in order of appearance, with their eye positions.
-  if (stamp_.size() != positions.size()) {
-    stamp_.assign(positions.size(), 0);
-    local_.assign(positions.size(), 0);
+  if (numbering_.size() != positions.size()) {
+    numbering_.assign(positions.size(), glm::uvec2(0));
     call_ = 0;
   }
   if (++call_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    std::fill(numbering_.begin(), numbering_.end(), glm::uvec2(0));
     call_ = 1;
   }
   global_.clear();
   edges_.resize(edges.size());
   auto number = [&](Index v) {
-    if (stamp_[v] != call_) {
-      stamp_[v] = call_;
-      local_[v] = Index(global_.size());
+    glm::uvec2& n = numbering_[v];
+    if (n.x != call_) {
+      n = {call_, Index(global_.size())};
       global_.push_back(v);
     }
-    return local_[v];
+    return n.y;
   };
   for (std::size_t e = 0; e < edges.size(); ++e)
     edges_[e] = {number(edges[e].x), number(edges[e].y)};
@@ -94,8 +96,11 @@ const Array<glm::uvec2>& SilhouetteChains::simplify(const Array<glm::uvec2>& edg
   eye_.resize(nv);
   degree_.assign(nv, 0);
   incident_.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v)
-    eye_[v] = glm::dvec3(mapping.world_to_eye * glm::dvec4(glm::dvec3(positions[global_[v]]), 1.0));
+  const auto nv_signed = static_cast<std::ptrdiff_t>(nv);
+#pragma omp parallel for schedule(static) if (nv > 16384)
+  for (std::ptrdiff_t v = 0; v < nv_signed; ++v)
+    eye_[std::size_t(v)] = glm::dvec3(
+        mapping.world_to_eye * glm::dvec4(glm::dvec3(positions[global_[std::size_t(v)]]), 1.0));
   for (std::size_t e = 0; e < edges_.size(); ++e)
     for (const Index v : {edges_[e].x, edges_[e].y})
       if (degree_[v]++ < 2) incident_[v][degree_[v] - 1] = Index(e);

@@ -51,8 +51,8 @@ class SilhouetteChains {
  private:
   // Everything below is numbered by the silhouette's own vertices (a few per cent of a dense
   // mesh's), so that walking and simplifying read compact arrays instead of the mesh's.
-  std::vector<std::uint32_t> stamp_;  // per mesh vertex: the call that last numbered it
-  std::vector<Index> local_;          // per mesh vertex: its number in that call
+  // Per mesh vertex: the call that last numbered it, and its number in that call.
+  std::vector<glm::uvec2> numbering_;
   std::uint32_t call_ = 0;
   std::vector<Index> global_;      // per silhouette vertex: the mesh vertex
   std::vector<glm::dvec3> eye_;    // per silhouette vertex: its eye-space position
