@@ -250,7 +250,7 @@ BENCHMARK(BM_FrameGlint)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 BENCHMARK(BM_FrameVtkPhong)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_SilhouetteGlint)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SilhouetteGlint)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SilhouetteVtk)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SilhouetteChains)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
