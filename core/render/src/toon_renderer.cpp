@@ -406,7 +406,10 @@ void ToonRenderer::State::update_silhouettes() {
           : *silhouette_edges;
   // The lines carry only the vertices they use: llvmpipe's vertex stage runs over an indexed
   // draw's whole index range, which the mesh's points would make every vertex of the mesh.
-  ++line_point_stamp;
+  if (++line_point_stamp == 0) {
+    std::fill(line_point_stamps.begin(), line_point_stamps.end(), 0);
+    line_point_stamp = 1;
+  }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
   vtkNew<vtkIdTypeArray> offsets, connectivity;
