@@ -8,6 +8,7 @@
 
 #include "glint/mesh/bounds.hpp"
 #include "glint/mesh/closest_point.hpp"
+#include "glint/mesh/elapsed.hpp"
 
 namespace glint {
 
@@ -123,17 +124,23 @@ void HighlightSolver::search(std::size_t i, const HighlightLayer& l,
   const auto start = std::chrono::steady_clock::now();
   // Layers before this one are up to date: one with the same inputs already holds the answer
   // (two layers on the whole surface, say), and its frames are the ones this one would build.
-  for (std::size_t k = 0; k < i; ++k)
-    if (searches_[k].answers(illumination, l.region, near, sigma, radius)) {
-      s = searches_[k];
-      stats_.search_ms +=
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
-      stats_.searched = true;
-      return;
-    }
+  const LayerSearch* same = nullptr;
+  for (std::size_t k = 0; k < i && !same; ++k)
+    if (searches_[k].answers(illumination, l.region, near, sigma, radius)) same = &searches_[k];
+  if (same)
+    s = *same;
+  else
+    find_maxima(i, l.region, illumination, near, sigma, radius, s);
+  stats_.search_ms += ms_since(start);
+  stats_.searched = true;
+}
+
+void HighlightSolver::find_maxima(std::size_t i, const LayerRegion& region,
+                                  const Illumination& illumination,
+                                  const std::optional<glm::dvec3>& near, double sigma,
+                                  double radius, LayerSearch& s) {
   MaximaOptions options;
-  options.face_mask = mask_for(i, l.region);
+  options.face_mask = mask_for(i, region);
   s.maxima.clear();
   if (near) {
     if (auto m = finder_.nearest(surface_, illumination, *near, radius, options))
@@ -154,13 +161,10 @@ void HighlightSolver::search(std::size_t i, const HighlightLayer& l,
   s.frames.assign(s.maxima.size(), std::nullopt);
   s.valid = true;
   s.illumination = illumination;
-  s.region = l.region;
+  s.region = region;
   s.near = near;
   s.sigma = sigma;
   s.radius = radius;
-  stats_.search_ms +=
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  stats_.searched = true;
 }
 
 const std::vector<SolvedLayer>& HighlightSolver::solve(const HighlightDocument& document,

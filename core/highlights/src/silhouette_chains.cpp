@@ -72,27 +72,12 @@ const Array<glm::uvec2>& SilhouetteChains::simplify(const Array<glm::uvec2>& edg
                                                     const ChainSimplification& options) {
   result_.clear();
   // The silhouette's vertices numbered in order of appearance, with their eye positions.
-  if (numbering_.size() != positions.size()) {
-    numbering_.assign(positions.size(), glm::uvec2(0));
-    call_ = 0;
-  }
-  if (++call_ == 0) {
-    std::fill(numbering_.begin(), numbering_.end(), glm::uvec2(0));
-    call_ = 1;
-  }
-  global_.clear();
+  numbering_.start(positions.size());
   edges_.resize(edges.size());
-  auto number = [&](Index v) {
-    glm::uvec2& n = numbering_[v];
-    if (n.x != call_) {
-      n = {call_, Index(global_.size())};
-      global_.push_back(v);
-    }
-    return n.y;
-  };
   for (std::size_t e = 0; e < edges.size(); ++e)
-    edges_[e] = {number(edges[e].x), number(edges[e].y)};
-  const std::size_t nv = global_.size();
+    edges_[e] = {numbering_(edges[e].x), numbering_(edges[e].y)};
+  const std::vector<Index>& global = numbering_.vertices();
+  const std::size_t nv = global.size();
   eye_.resize(nv);
   degree_.assign(nv, 0);
   incident_.resize(nv);
@@ -100,7 +85,7 @@ const Array<glm::uvec2>& SilhouetteChains::simplify(const Array<glm::uvec2>& edg
 #pragma omp parallel for schedule(static) if (nv > 16384)
   for (std::ptrdiff_t v = 0; v < nv_signed; ++v)
     eye_[std::size_t(v)] = glm::dvec3(
-        mapping.world_to_eye * glm::dvec4(glm::dvec3(positions[global_[std::size_t(v)]]), 1.0));
+        mapping.world_to_eye * glm::dvec4(glm::dvec3(positions[global[std::size_t(v)]]), 1.0));
   for (std::size_t e = 0; e < edges_.size(); ++e)
     for (const Index v : {edges_[e].x, edges_[e].y})
       if (degree_[v]++ < 2) incident_[v][degree_[v] - 1] = Index(e);
@@ -155,7 +140,7 @@ const Array<glm::uvec2>& SilhouetteChains::simplify(const Array<glm::uvec2>& edg
   }
   for (const std::vector<glm::uvec2>& part : thread_results_)
     for (const glm::uvec2& s : part)
-      result_.push_back({global_[s.x], global_[s.y]});
+      result_.push_back({global[s.x], global[s.y]});
   return result_;
 }
 

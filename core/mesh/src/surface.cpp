@@ -44,9 +44,14 @@ const Array<glm::vec3>& Surface::vertex_normals() const {
   return *vertex_normals_;
 }
 
-Surface::PoseCurvature& Surface::pose_curvature(const CurvatureOptions& options) const {
+Surface::PoseCurvature* Surface::find_pose_curvature(const CurvatureOptions& options) const {
   for (PoseCurvature& p : pose_curvature_)
-    if (p.stencil->options == options) return p;
+    if (p.stencil->options == options) return &p;
+  return nullptr;
+}
+
+Surface::PoseCurvature& Surface::pose_curvature(const CurvatureOptions& options) const {
+  if (PoseCurvature* p = find_pose_curvature(options)) return *p;
   return pose_curvature_.emplace_back(PoseCurvature{
       std::make_shared<const CurvatureStencil>(build_curvature_stencil(
           *rest_positions_, topology(), options, rest_mean_edge_length_, &vertex_order())),
@@ -134,8 +139,7 @@ void Surface::begin_pose(Array<glm::vec3>&& positions, std::uint64_t tag) {
   face_normals_stale_ = vertex_normals_stale_ = true;
   // Each pose's field is evaluated into the storage of the previous pose's.
   for (CurvatureField& field : curvature_)
-    for (PoseCurvature& p : pose_curvature_)
-      if (p.stencil->options == field.options) p.spare = std::move(field);
+    if (PoseCurvature* p = find_pose_curvature(field.options)) p->spare = std::move(field);
   curvature_.clear();
 }
 
@@ -178,16 +182,15 @@ void Surface::adopt_pose(PoseArrays&& pose) {
   for (CurvatureField& field : pose.curvature)
     curvature_.push_back(std::move(field));
   for (std::shared_ptr<const CurvatureStencil>& stencil : pose.stencils)
-    if (stencil && !curvature_stencil(stencil->options))
+    if (stencil && !find_pose_curvature(stencil->options))
       pose_curvature_.push_back(PoseCurvature{std::move(stencil), {}});
 }
 
 std::shared_ptr<const CurvatureStencil> Surface::curvature_stencil(
     const CurvatureOptions& options) const {
   std::lock_guard lock(mutex_);
-  for (const PoseCurvature& p : pose_curvature_)
-    if (p.stencil->options == options) return p.stencil;
-  return nullptr;
+  const PoseCurvature* p = find_pose_curvature(options);
+  return p ? p->stencil : nullptr;
 }
 
 const Array<glm::vec3>& Surface::rest_positions() const {

@@ -33,6 +33,7 @@
 #include "glint/highlights/direction_field.hpp"
 #include "glint/highlights/silhouette_chains.hpp"
 #include "glint/io/mesh_report.hpp"
+#include "glint/mesh/vertex_numbering.hpp"
 #include "glint/render/highlight_textures.hpp"
 
 #include "polydata.hpp"
@@ -82,8 +83,6 @@ const Image& default_disc() {
   return disc;
 }
 
-// The viewer a VTK camera defines: the eye for perspective, the direction towards it for
-// parallel projection.
 // World to the renderer's pixels, as silhouette chains are simplified in.
 ScreenMapping screen_mapping(vtkRenderer* renderer) {
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -105,6 +104,8 @@ ScreenMapping screen_mapping(vtkRenderer* renderer) {
   return m;
 }
 
+// The viewer a VTK camera defines: the eye for perspective, the direction towards it for
+// parallel projection.
 Viewer viewer_of(vtkCamera* camera) {
   double p[3], f[3];
   camera->GetPosition(p);
@@ -156,22 +157,18 @@ struct ToonRenderer::State {
   const Array<glm::uvec2>* silhouette_edges = nullptr;  // the extractor's, for that viewer
   std::size_t silhouette_count = 0;
   // What the drawn segments depend on beyond the viewer: the view direction (perspective) and
-  // the size of a pixel. Panning and rolling move the picture rigidly and keep them.
+  // the size of a pixel. Panning and rolling move the picture rigidly and keep them; a style
+  // change marks the silhouettes dirty.
   struct ChainKey {
     Viewer viewer;
     glm::dvec3 direction{0.0};
     double pixels_per_unit = 0;
-    float tolerance = 0;
     bool operator==(const ChainKey&) const = default;
   };
   ChainKey chain_key;
   SilhouetteChains chains;
   std::size_t segment_count = 0;
-  // Per mesh vertex: the lines' own index for it, valid where stamped with the current drawing.
-  std::vector<std::uint32_t> line_point_stamps;
-  std::vector<Index> line_point_index;
-  std::uint32_t line_point_stamp = 0;
-  std::vector<float> line_points;
+  VertexNumbering line_points;  // the lines' own points: the mesh vertices the segments use
 
   Light light = Light::directional({0.4f, 0.6f, 1.f});
   glm::vec3 base_color{0.93f, 0.78f, 0.66f};
@@ -216,6 +213,7 @@ struct ToonRenderer::State {
     options.crease_angle_degrees = style.crease_angle_degrees;
     silhouettes = std::make_unique<SilhouetteExtractor>(surface->mesh(), surface->topology(),
                                                         surface->face_normals(), options);
+    silhouette_edges = nullptr;  // the old extractor's
     silhouettes_dirty = true;
   }
 
@@ -394,7 +392,7 @@ void ToonRenderer::State::update_silhouettes() {
     silhouette_count = silhouette_edges->size();
   }
   const ScreenMapping mapping = screen_mapping(renderer);
-  ChainKey key{viewer, glm::dvec3(0.0), mapping.pixels_per_unit, style.simplify_px};
+  ChainKey key{viewer, glm::dvec3(0.0), mapping.pixels_per_unit};
   if (mapping.perspective) camera->GetDirectionOfProjection(&key.direction.x);
   if (!extract && key == chain_key) return;
   chain_key = key;
@@ -406,35 +404,24 @@ void ToonRenderer::State::update_silhouettes() {
           : *silhouette_edges;
   // The lines carry only the vertices they use: llvmpipe's vertex stage runs over an indexed
   // draw's whole index range, which the mesh's points would make every vertex of the mesh.
-  if (++line_point_stamp == 0) {
-    std::fill(line_point_stamps.begin(), line_point_stamps.end(), 0);
-    line_point_stamp = 1;
-  }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToFloat();
+  line_points.start(surface->mesh().vertex_count());
   vtkNew<vtkIdTypeArray> offsets, connectivity;
   offsets->SetNumberOfValues(vtkIdType(edges.size() + 1));
   connectivity->SetNumberOfValues(vtkIdType(2 * edges.size()));
-  const float* mesh_points = static_cast<const float*>(polydata->GetPoints()->GetVoidPointer(0));
-  std::vector<float>& local = line_points;
-  local.clear();
-  auto local_index = [&](Index v) {
-    if (line_point_stamps[v] != line_point_stamp) {
-      line_point_stamps[v] = line_point_stamp;
-      line_point_index[v] = Index(local.size() / 3);
-      local.insert(local.end(), mesh_points + 3 * std::size_t(v),
-                   mesh_points + 3 * std::size_t(v) + 3);
-    }
-    return vtkIdType(line_point_index[v]);
-  };
   for (std::size_t e = 0; e < edges.size(); ++e) {
     offsets->SetValue(vtkIdType(e), vtkIdType(2 * e));
-    connectivity->SetValue(vtkIdType(2 * e), local_index(edges[e].x));
-    connectivity->SetValue(vtkIdType(2 * e + 1), local_index(edges[e].y));
+    connectivity->SetValue(vtkIdType(2 * e), line_points(edges[e].x));
+    connectivity->SetValue(vtkIdType(2 * e + 1), line_points(edges[e].y));
   }
   offsets->SetValue(vtkIdType(edges.size()), vtkIdType(2 * edges.size()));
-  points->SetNumberOfPoints(vtkIdType(local.size() / 3));
-  std::copy(local.begin(), local.end(), static_cast<float*>(points->GetVoidPointer(0)));
+  const std::vector<Index>& used = line_points.vertices();
+  const float* mesh_points = static_cast<const float*>(polydata->GetPoints()->GetVoidPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(vtkIdType(used.size()));
+  float* out = static_cast<float*>(points->GetVoidPointer(0));
+  for (std::size_t k = 0; k < used.size(); ++k)
+    std::copy_n(mesh_points + 3 * std::size_t(used[k]), 3, out + 3 * k);
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, connectivity);
   lines->SetPoints(points);
@@ -642,14 +629,10 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   s.closed = topology.boundary_edges == 0 && topology.non_manifold_edges == 0
              && surface.orientation().non_orientable_patches == 0;
   s.lines->SetPoints(vtkNew<vtkPoints>());
-  s.line_point_stamps.assign(surface.mesh().vertex_count(), 0);
-  s.line_point_index.assign(surface.mesh().vertex_count(), 0);
-  s.line_point_stamp = 0;
   // The previous mesh's edges index into points that are gone: no lines until the next frame
   // extracts this mesh's (VTK's bounds of the lines would read and write past the new points).
   s.lines->SetLines(vtkNew<vtkCellArray>());
   s.silhouette_count = s.segment_count = 0;
-  s.silhouette_edges = nullptr;
   s.make_silhouettes();
   s.regions_uploaded = false;  // one texel per face of this mesh
   s.upload_regions();

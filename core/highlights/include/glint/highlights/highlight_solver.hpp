@@ -79,8 +79,13 @@ class HighlightSolver {
       return valid && illumination == i && region == r && near == n && sigma == s && radius == rad;
     }
   };
+  // Brings layer `layer`'s search up to date, from an earlier layer's when it asks the same.
   void search(std::size_t layer, const HighlightLayer& l, const Illumination& illumination,
               const std::optional<glm::dvec3>& near, double sigma, double radius);
+  // The maximal-intensity search itself, into `out`.
+  void find_maxima(std::size_t layer, const LayerRegion& region, const Illumination& illumination,
+                   const std::optional<glm::dvec3>& near, double sigma, double radius,
+                   LayerSearch& out);
 
   const Surface& surface_;
   const CurvatureField& curvature_;

@@ -17,6 +17,7 @@
 
 #include "glint/mesh/array.hpp"
 #include "glint/mesh/triangle_mesh.hpp"
+#include "glint/mesh/vertex_numbering.hpp"
 
 namespace glint {
 
@@ -51,10 +52,7 @@ class SilhouetteChains {
  private:
   // Everything below is numbered by the silhouette's own vertices (a few per cent of a dense
   // mesh's), so that walking and simplifying read compact arrays instead of the mesh's.
-  // Per mesh vertex: the call that last numbered it, and its number in that call.
-  std::vector<glm::uvec2> numbering_;
-  std::uint32_t call_ = 0;
-  std::vector<Index> global_;      // per silhouette vertex: the mesh vertex
+  VertexNumbering numbering_;      // silhouette vertex → mesh vertex: numbering_.vertices()
   std::vector<glm::dvec3> eye_;    // per silhouette vertex: its eye-space position
   std::vector<glm::uvec2> edges_;  // the edges in silhouette numbering
   std::vector<std::uint32_t> degree_;

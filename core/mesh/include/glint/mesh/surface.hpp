@@ -90,6 +90,8 @@ class Surface {
   void begin_pose(Array<glm::vec3>&& positions, std::uint64_t tag);  // what any new pose does
   struct PoseCurvature;
   PoseCurvature& pose_curvature(const CurvatureOptions& options) const;  // under the lock
+  // The stencil and spare field kept for `options`, or null (under the lock).
+  PoseCurvature* find_pose_curvature(const CurvatureOptions& options) const;
 
   TriangleMesh mesh_;
   mutable std::recursive_mutex mutex_;
