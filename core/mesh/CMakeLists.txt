@@ -16,6 +16,7 @@ glint_core_room(mesh
     src/morton_order.cpp
     src/normals.cpp
     src/orientation.cpp
+    src/parallel.cpp
     src/subdivision.cpp
     src/surface.cpp
     src/surface_pick.cpp

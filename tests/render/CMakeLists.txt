@@ -11,6 +11,7 @@ add_executable(glint_render_tests test_baselines.cpp test_cli_render.cpp test_hi
                                   test_units_and_placement.cpp test_camera_clipping.cpp
                                   test_back_face_culling.cpp
                                   test_silhouette_width.cpp test_silhouette_simplification.cpp
+                                  test_silhouette_prefetch.cpp
                                   test_anjyo_on_shapes.cpp
                                   test_engine_snippet.cpp test_character_shot_render.cpp)
 target_link_libraries(glint_render_tests PRIVATE glint_render_test_support GTest::gtest_main

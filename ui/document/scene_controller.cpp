@@ -5,6 +5,7 @@
 #include <vtkRenderer.h>
 
 #include "glint/highlights/builtin_id.hpp"
+#include "glint/mesh/parallel.hpp"
 #include "glint/render/camera_navigation.hpp"
 #include "glint/render/document_layers.hpp"
 
@@ -111,6 +112,10 @@ void SceneController::prepare_frame() {
   const HighlightDocument& shown = filter_.only_layer ? filtered_ : document_.shown();
   const HighlightDocument& keyed = filter_.only_layer ? filtered_ : document_.highlights();
   TextureStore& textures = document_.textures();
+  // The silhouettes of a model that keeps its pose (no clips) are found on one core while the
+  // search takes the other; the render waits for them.
+  const bool beside = !document_.has_clips() && renderer_->prefetch_silhouettes();
+  const OneThreadScope one_thread(beside);
   const ShotScene::Frame& f = scene_->prepare(
       keyed, shown, document_.frame(), camera_state(renderer_->camera()), renderer_->viewer(),
       [&](const std::string& id) {

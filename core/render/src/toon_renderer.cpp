@@ -4,9 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <future>
 #include <limits>
 #include <malloc.h>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -33,6 +35,7 @@
 #include "glint/highlights/direction_field.hpp"
 #include "glint/highlights/silhouette_chains.hpp"
 #include "glint/io/mesh_report.hpp"
+#include "glint/mesh/parallel.hpp"
 #include "glint/mesh/vertex_numbering.hpp"
 #include "glint/render/highlight_textures.hpp"
 
@@ -170,6 +173,40 @@ struct ToonRenderer::State {
   std::size_t segment_count = 0;
   VertexNumbering line_points;  // the lines' own points: the mesh vertices the segments use
 
+  // What one frame's silhouettes are found for, read from the camera on the UI thread.
+  struct SilhouetteRequest {
+    ChainKey key;
+    ScreenMapping mapping;
+    double simplify_px = 0;
+    const float* mesh_points = nullptr;  // the polydata's, relative to the render origin
+  };
+  // The lines' points and segments, made off the UI thread and handed to `lines` on it.
+  struct SilhouetteLines {
+    vtkSmartPointer<vtkPoints> points;
+    vtkSmartPointer<vtkCellArray> cells;
+    std::size_t segments = 0;
+  };
+  SilhouetteRequest silhouette_request();
+  bool silhouettes_visible() const { return style.enabled && !mask && silhouettes; }
+  // Whether the lines drawn last answer the request (a pan or a roll keeps them).
+  bool silhouettes_answer(const SilhouetteRequest& r) const {
+    return !silhouettes_dirty && r.key == chain_key && r.simplify_px == style.simplify_px;
+  }
+  // Extraction and chains for the request: touches only the extractor, the chains and the
+  // bookkeeping above, so that it may run beside the highlight search (prefetch_silhouettes).
+  SilhouetteLines find_silhouettes(const SilhouetteRequest& r);
+  SilhouetteLines make_lines(const Array<glm::uvec2>& edges, const float* mesh_points);
+  // Silhouettes being found on a worker for `prefetched_for`; the render waits for them.
+  std::future<SilhouetteLines> prefetched;
+  SilhouetteRequest prefetched_for;
+  // Waits for a worker still running and drops what it found (the surface, its pose or the
+  // style is about to change).
+  void discard_prefetched() {
+    if (prefetched.valid()) prefetched.get();
+    prefetched = {};
+    silhouettes_dirty = true;
+  }
+
   Light light = Light::directional({0.4f, 0.6f, 1.f});
   glm::vec3 base_color{0.93f, 0.78f, 0.66f};
   float shadow_band_end = 0.f;  // of the ramp: projected highlights only above it
@@ -208,6 +245,7 @@ struct ToonRenderer::State {
   void upload_regions();
   // The silhouette extractor of the surface in its current pose, with the style's options.
   void make_silhouettes() {
+    discard_prefetched();
     SilhouetteOptions options;
     options.border_edges = style.border_edges;
     options.crease_angle_degrees = style.crease_angle_degrees;
@@ -376,32 +414,63 @@ void ToonRenderer::State::upload_regions() {
   regions_uploaded = true;
 }
 
-void ToonRenderer::State::update_silhouettes() {
-  const bool visible = style.enabled && !mask && silhouettes;
-  lines_actor->SetVisibility(visible);
-  if (!visible) return;
+ToonRenderer::State::SilhouetteRequest ToonRenderer::State::silhouette_request() {
   vtkCamera* camera = renderer->GetActiveCamera();
+  SilhouetteRequest r;
+  r.mapping = screen_mapping(renderer);
   // Keyed on the viewer, not the camera's modification time: zooming, the clipping planes
   // and the view angle change the camera but not which edges are silhouettes.
-  const Viewer viewer = viewer_of(camera);
-  const bool extract = silhouettes_dirty || !(viewer == silhouette_viewer);
-  if (extract) {
-    silhouette_viewer = viewer;
-    silhouettes_dirty = false;
-    silhouette_edges = &silhouettes->extract(viewer);
+  r.key = ChainKey{viewer_of(camera), glm::dvec3(0.0), r.mapping.pixels_per_unit};
+  if (r.mapping.perspective) camera->GetDirectionOfProjection(&r.key.direction.x);
+  r.simplify_px = style.simplify_px;
+  r.mesh_points = static_cast<const float*>(polydata->GetPoints()->GetVoidPointer(0));
+  return r;
+}
+
+ToonRenderer::State::SilhouetteLines ToonRenderer::State::find_silhouettes(
+    const SilhouetteRequest& r) {
+  if (silhouettes_dirty || !(r.key.viewer == silhouette_viewer)) {
+    silhouette_viewer = r.key.viewer;
+    silhouette_edges = &silhouettes->extract(r.key.viewer);
     silhouette_count = silhouette_edges->size();
   }
-  const ScreenMapping mapping = screen_mapping(renderer);
-  ChainKey key{viewer, glm::dvec3(0.0), mapping.pixels_per_unit};
-  if (mapping.perspective) camera->GetDirectionOfProjection(&key.direction.x);
-  if (!extract && key == chain_key) return;
-  chain_key = key;
+  silhouettes_dirty = false;
+  chain_key = r.key;
+  if (!(r.simplify_px > 0)) return make_lines(*silhouette_edges, r.mesh_points);
   ChainSimplification simplification;
-  simplification.tolerance_px = style.simplify_px;
-  const Array<glm::uvec2>& edges =
-      style.simplify_px > 0.f
-          ? chains.simplify(*silhouette_edges, surface->mesh().positions, mapping, simplification)
-          : *silhouette_edges;
+  simplification.tolerance_px = r.simplify_px;
+  return make_lines(
+      chains.simplify(*silhouette_edges, surface->mesh().positions, r.mapping, simplification),
+      r.mesh_points);
+}
+
+void ToonRenderer::State::update_silhouettes() {
+  const bool visible = silhouettes_visible();
+  lines_actor->SetVisibility(visible);
+  if (!visible) {
+    if (prefetched.valid()) discard_prefetched();
+    return;
+  }
+  const SilhouetteRequest r = silhouette_request();
+  std::optional<SilhouetteLines> found;
+  if (prefetched.valid()) {
+    found = prefetched.get();
+    prefetched = {};
+    // The camera moved between the prefetch and the render: find them again.
+    if (!(prefetched_for.key == r.key) || prefetched_for.simplify_px != r.simplify_px)
+      found.reset();
+  }
+  if (!found) {
+    if (silhouettes_answer(r)) return;
+    found = find_silhouettes(r);
+  }
+  lines->SetPoints(found->points);
+  lines->SetLines(found->cells);
+  segment_count = found->segments;
+}
+
+ToonRenderer::State::SilhouetteLines ToonRenderer::State::make_lines(const Array<glm::uvec2>& edges,
+                                                                     const float* mesh_points) {
   // The lines carry only the vertices they use: llvmpipe's vertex stage runs over an indexed
   // draw's whole index range, which the mesh's points would make every vertex of the mesh.
   line_points.start(surface->mesh().vertex_count());
@@ -415,18 +484,18 @@ void ToonRenderer::State::update_silhouettes() {
   }
   offsets->SetValue(vtkIdType(edges.size()), vtkIdType(2 * edges.size()));
   const std::vector<Index>& used = line_points.vertices();
-  const float* mesh_points = static_cast<const float*>(polydata->GetPoints()->GetVoidPointer(0));
-  vtkNew<vtkPoints> points;
+  SilhouetteLines out;
+  out.points = vtkSmartPointer<vtkPoints>::New();
+  vtkPoints* points = out.points;
   points->SetDataTypeToFloat();
   points->SetNumberOfPoints(vtkIdType(used.size()));
-  float* out = static_cast<float*>(points->GetVoidPointer(0));
+  float* xyz = static_cast<float*>(points->GetVoidPointer(0));
   for (std::size_t k = 0; k < used.size(); ++k)
-    std::copy_n(mesh_points + 3 * std::size_t(used[k]), 3, out + 3 * k);
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
-  lines->SetPoints(points);
-  lines->SetLines(cells);
-  segment_count = edges.size();
+    std::copy_n(mesh_points + 3 * std::size_t(used[k]), 3, xyz + 3 * k);
+  out.cells = vtkSmartPointer<vtkCellArray>::New();
+  out.cells->SetData(offsets, connectivity);
+  out.segments = edges.size();
+  return out;
 }
 
 void ToonRenderer::State::update_culling() {
@@ -592,6 +661,7 @@ ToonRenderer::ToonRenderer() : state_(std::make_unique<State>()) {
 }
 
 ToonRenderer::~ToonRenderer() {
+  state_->discard_prefetched();
   state_->renderer->RemoveObserver(state_->before_render);
 }
 
@@ -605,6 +675,7 @@ vtkCamera* ToonRenderer::camera() {
 void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& curvature,
                                int direction_smoothing) {
   State& s = *state_;
+  s.discard_prefetched();
   s.surface = &surface;
   const BoundingBox box = bounding_box(surface.mesh());
   s.origin = 0.5 * (glm::dvec3(box.min) + glm::dvec3(box.max));
@@ -641,6 +712,7 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
 void ToonRenderer::update_pose(int direction_smoothing) {
   State& s = *state_;
   if (!s.surface || !s.polydata || s.pose_id == s.surface->pose_id()) return;
+  s.discard_prefetched();
   const Surface& surface = *s.surface;
   s.pose_id = surface.pose_id();
   detail::set_points(s.polydata, surface.mesh(), surface.vertex_normals(), s.origin);
@@ -703,6 +775,7 @@ void ToonRenderer::set_layers(std::span<const RenderLayer> layers) {
 
 void ToonRenderer::set_silhouettes(const SilhouetteStyle& style) {
   State& s = *state_;
+  s.discard_prefetched();
   const bool topology_changed = style.border_edges != s.style.border_edges
                                 || style.crease_angle_degrees != s.style.crease_angle_degrees;
   s.style = style;
@@ -732,11 +805,29 @@ Viewer ToonRenderer::viewer() const {
 }
 
 std::size_t ToonRenderer::silhouette_edge_count() const {
+  if (state_->prefetched.valid()) state_->prefetched.wait();
   return state_->lines_actor->GetVisibility() ? state_->silhouette_count : 0;
 }
 
 std::size_t ToonRenderer::silhouette_segment_count() const {
+  if (state_->prefetched.valid()) state_->prefetched.wait();
   return state_->lines_actor->GetVisibility() ? state_->segment_count : 0;
+}
+
+bool ToonRenderer::prefetch_silhouettes() {
+  State& s = *state_;
+  if (s.prefetched.valid() || !s.silhouettes_visible() || !s.surface
+      || s.pose_id != s.surface->pose_id())
+    return false;
+  const State::SilhouetteRequest r = s.silhouette_request();
+  if (s.silhouettes_answer(r)) return false;
+  s.prefetched_for = r;
+  s.prefetched = std::async(std::launch::async, [&s, r] {
+    // One core: the caller's search takes the other meanwhile (see prefetch_silhouettes()).
+    const OneThreadScope one_thread;
+    return s.find_silhouettes(r);
+  });
+  return true;
 }
 
 void ToonRenderer::prepare_frame() {

@@ -95,6 +95,11 @@ class ToonRenderer {
   std::size_t silhouette_segment_count() const;
   // Uniforms and silhouettes for the current camera; runs automatically before each render.
   void prepare_frame();
+  // Starts finding the current camera's silhouettes on a worker thread, so that they are found
+  // while the caller does other work for the frame (the highlight search); the next render
+  // waits for them, or finds them again if the camera moved meanwhile. The caller must not
+  // change the surface's pose before that render (the renderer's own setters wait first).
+  bool prefetch_silhouettes();
 
  private:
   struct State;
