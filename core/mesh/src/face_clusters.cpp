@@ -79,60 +79,6 @@ NormalBounds bounds_of(const glm::vec3* face_normals, const glm::vec3* corner_no
   return b;
 }
 
-// Where a unit vector lies on the sphere, as a Z-order code of its octahedral map (15 bits per
-// coordinate): nearby directions get nearby codes.
-std::uint32_t direction_code(const glm::vec3& d) {
-  const float l1 = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
-  if (!(l1 > 0.f)) return 0;
-  float u = d.x / l1, v = d.y / l1;
-  if (d.z < 0.f) {  // the lower half folds out over the square's corners
-    const float fu = (1.f - std::abs(v)) * (u >= 0.f ? 1.f : -1.f);
-    const float fv = (1.f - std::abs(u)) * (v >= 0.f ? 1.f : -1.f);
-    u = fu;
-    v = fv;
-  }
-  auto spread = [](std::uint32_t x) {  // 15 bits → every other bit
-    x &= 0x7fffu;
-    x = (x | (x << 8)) & 0x00ff00ffu;
-    x = (x | (x << 4)) & 0x0f0f0f0fu;
-    x = (x | (x << 2)) & 0x33333333u;
-    x = (x | (x << 1)) & 0x55555555u;
-    return x;
-  };
-  auto quantise = [](float t) {
-    return std::uint32_t(std::clamp((t * 0.5f + 0.5f) * 32767.f, 0.f, 32767.f));
-  };
-  return spread(quantise(u)) | spread(quantise(v)) << 1;
-}
-
-// Within each cluster, faces whose normals point alike become neighbours, so that the groups of
-// a noisy surface (a raw scan, whose vertex normals turn from face to face) get narrow cones
-// the direction test can use. Faces whose own normals spread too far for that test (a group
-// holding one can never be culled by direction) go last, together.
-void order_faces_by_direction(FaceClusters& fc, const TriangleMesh& mesh,
-                              const Array<glm::vec3>& vertex_normals) {
-  const auto nc = static_cast<std::ptrdiff_t>(fc.clusters.size());
-#pragma omp parallel for schedule(static) if (nc * std::ptrdiff_t(kFacesPerCluster) > kParallelFrom)
-  for (std::ptrdiff_t c = 0; c < nc; ++c) {
-    const FaceCluster& cluster = fc.clusters[c];
-    std::pair<std::uint64_t, Index> keyed[kFacesPerCluster];
-    const std::size_t count = cluster.last - cluster.first;
-    for (std::size_t i = 0; i < count; ++i) {
-      const Index f = fc.faces[cluster.first + i];
-      glm::vec3 corners[3], faces[1];
-      for (int k = 0; k < 3; ++k)
-        corners[k] = vertex_normals[mesh.triangles[f][k]];
-      faces[0] = corners[0];
-      const NormalBounds alone = bounds_of(faces, corners, 1);
-      const bool cullable = alone.direction_cos >= -1.f;
-      keyed[i] = {(std::uint64_t(!cullable) << 32) | direction_code(alone.vertex_normals.axis), f};
-    }
-    std::sort(keyed, keyed + count);  // ties: by face index
-    for (std::size_t i = 0; i < count; ++i)
-      fc.faces[cluster.first + i] = keyed[i].second;
-  }
-}
-
 }  // namespace
 
 void update_cluster_bounds(FaceClusters& fc, const TriangleMesh& mesh,
@@ -180,16 +126,15 @@ FaceClusters build_face_clusters(const TriangleMesh& mesh, const Array<glm::vec3
   static_assert(kFacesPerCluster % kFacesPerGroup == 0, "groups must tile clusters");
   FaceClusters fc;
   fc.faces = face_order(mesh);
+  fc.triangles.resize(fc.faces.size());
+  for (std::size_t i = 0; i < fc.faces.size(); ++i)
+    fc.triangles[i] = mesh.triangles[fc.faces[i]];
   for (std::size_t first = 0; first < fc.faces.size(); first += kFacesPerCluster) {
     FaceCluster cluster;
     cluster.first = static_cast<Index>(first);
     cluster.last = static_cast<Index>(std::min(fc.faces.size(), first + kFacesPerCluster));
     fc.clusters.push_back(cluster);
   }
-  order_faces_by_direction(fc, mesh, vertex_normals);
-  fc.triangles.resize(fc.faces.size());
-  for (std::size_t i = 0; i < fc.faces.size(); ++i)
-    fc.triangles[i] = mesh.triangles[fc.faces[i]];
   fc.groups.resize((fc.faces.size() + kFacesPerGroup - 1) / kFacesPerGroup);
   update_cluster_bounds(fc, mesh, face_normals, vertex_normals);
   return fc;

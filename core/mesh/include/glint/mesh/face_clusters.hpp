@@ -1,7 +1,6 @@
 #pragma once
 // Faces grouped into small spatially coherent clusters (consecutive runs of the faces sorted by
-// the Morton code of their centroids), each split again into groups of a few faces whose normals
-// point alike (the cluster's faces sorted by direction when the clusters are built). Both levels
+// the Morton code of their centroids), each split again into groups of a few faces. Both levels
 // carry conservative bounds for the current pose: a cone around their face normals, a cone
 // around their vertex normals and the largest normal-spread tolerance of their faces; clusters
 // also a bounding sphere. The maximal-intensity search rejects whole clusters, then groups, with
