@@ -150,16 +150,24 @@ struct SearchCounters {
 
 // An orbit step: the camera turns 2° about the focal point, as a left drag does (new
 // silhouettes, a new search for the new viewer).
+// The search and the silhouettes run side by side, one core each: `silhouettes_ms` is the
+// worker's time, `wait_ms` how long the render then waited for it.
 void BM_StudioOrbitFrame(benchmark::State& state) {
   StudioScene scene(int(state.range(0)));
   ui::StudioViewport& v = *scene.viewport;
   SearchCounters search;
+  double find_ms = 0, wait_ms = 0;
   for (auto _ : state) {
     v.scene().renderer().camera()->Azimuth((search.steps / 10) % 2 ? -2.0 : 2.0);
     render_and_read(v);
     search.add(v.scene().stats());
+    const ToonRenderer::SilhouetteTiming t = v.scene().renderer().silhouette_timing();
+    find_ms += t.find_ms;
+    wait_ms += t.wait_ms;
   }
   search.report(state);
+  state.counters["silhouettes_ms"] = find_ms / std::max(1, search.steps);
+  state.counters["wait_ms"] = wait_ms / std::max(1, search.steps);
 }
 
 // A light drag step: the light turns 1° a frame, one merged edit (a new search).

@@ -56,6 +56,10 @@ TEST(PrefetchedSilhouettes, DrawWhatTheRenderWouldFind) {
   EXPECT_FALSE(p.ahead.scene.prefetch_silhouettes());  // one at a time
   EXPECT_EQ(p.differing(), 0u);
   EXPECT_GT(p.plain.scene.silhouette_segment_count(), 0u);
+  // Both found this frame's silhouettes, one on the worker; the plain render waited for none.
+  EXPECT_GT(p.ahead.scene.silhouette_timing().find_ms, 0.0);
+  EXPECT_GT(p.plain.scene.silhouette_timing().find_ms, 0.0);
+  EXPECT_EQ(p.plain.scene.silhouette_timing().wait_ms, 0.0);
 }
 
 TEST(PrefetchedSilhouettes, CameraMovedBeforeTheRender) {

@@ -112,9 +112,13 @@ void SceneController::prepare_frame() {
   const HighlightDocument& shown = filter_.only_layer ? filtered_ : document_.shown();
   const HighlightDocument& keyed = filter_.only_layer ? filtered_ : document_.highlights();
   TextureStore& textures = document_.textures();
-  // The silhouettes of a model that keeps its pose (no clips) are found on one core while the
-  // search takes the other; the render waits for them.
-  const bool beside = !document_.has_clips() && renderer_->prefetch_silhouettes();
+  // The silhouettes of a large model that keeps its pose (no clips) are found on one core while
+  // the search takes the other; the render waits for them. A small one's take less than
+  // starting the worker (the bear's: 0.3 ms, against waits of a millisecond on a busy machine).
+  constexpr std::size_t kSilhouettesBesideFrom = 65536;  // faces
+  const bool beside = !document_.has_clips()
+                      && document_.surface().mesh().face_count() >= kSilhouettesBesideFrom
+                      && renderer_->prefetch_silhouettes();
   const OneThreadScope one_thread(beside);
   const ShotScene::Frame& f = scene_->prepare(
       keyed, shown, document_.frame(), camera_state(renderer_->camera()), renderer_->viewer(),

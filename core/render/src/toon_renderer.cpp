@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <future>
@@ -35,6 +36,7 @@
 #include "glint/highlights/direction_field.hpp"
 #include "glint/highlights/silhouette_chains.hpp"
 #include "glint/io/mesh_report.hpp"
+#include "glint/mesh/elapsed.hpp"
 #include "glint/mesh/parallel.hpp"
 #include "glint/mesh/vertex_numbering.hpp"
 #include "glint/render/highlight_textures.hpp"
@@ -194,11 +196,13 @@ struct ToonRenderer::State {
   }
   // Extraction and chains for the request: touches only the extractor, the chains and the
   // bookkeeping above, so that it may run beside the highlight search (prefetch_silhouettes).
-  SilhouetteLines find_silhouettes(const SilhouetteRequest& r);
+  SilhouetteLines find_silhouettes(const SilhouetteRequest& r);  // timed
+  SilhouetteLines find_silhouette_lines(const SilhouetteRequest& r);
   SilhouetteLines make_lines(const Array<glm::uvec2>& edges, const float* mesh_points);
   // Silhouettes being found on a worker for `prefetched_for`; the render waits for them.
   std::future<SilhouetteLines> prefetched;
   SilhouetteRequest prefetched_for;
+  ToonRenderer::SilhouetteTiming silhouette_timing;  // written by whoever finds them
   // Waits for a worker still running and drops what it found (the surface, its pose or the
   // style is about to change).
   void discard_prefetched() {
@@ -429,6 +433,14 @@ ToonRenderer::State::SilhouetteRequest ToonRenderer::State::silhouette_request()
 
 ToonRenderer::State::SilhouetteLines ToonRenderer::State::find_silhouettes(
     const SilhouetteRequest& r) {
+  const auto start = std::chrono::steady_clock::now();
+  SilhouetteLines found = find_silhouette_lines(r);
+  silhouette_timing.find_ms = ms_since(start);
+  return found;
+}
+
+ToonRenderer::State::SilhouetteLines ToonRenderer::State::find_silhouette_lines(
+    const SilhouetteRequest& r) {
   if (silhouettes_dirty || !(r.key.viewer == silhouette_viewer)) {
     silhouette_viewer = r.key.viewer;
     silhouette_edges = &silhouettes->extract(r.key.viewer);
@@ -454,7 +466,9 @@ void ToonRenderer::State::update_silhouettes() {
   const SilhouetteRequest r = silhouette_request();
   std::optional<SilhouetteLines> found;
   if (prefetched.valid()) {
+    const auto start = std::chrono::steady_clock::now();
     found = prefetched.get();
+    silhouette_timing.wait_ms = ms_since(start);
     prefetched = {};
     // The camera moved between the prefetch and the render: find them again.
     if (!(prefetched_for.key == r.key) || prefetched_for.simplify_px != r.simplify_px)
@@ -462,6 +476,7 @@ void ToonRenderer::State::update_silhouettes() {
   }
   if (!found) {
     if (silhouettes_answer(r)) return;
+    silhouette_timing.wait_ms = 0;
     found = find_silhouettes(r);
   }
   lines->SetPoints(found->points);
@@ -812,6 +827,11 @@ std::size_t ToonRenderer::silhouette_edge_count() const {
 std::size_t ToonRenderer::silhouette_segment_count() const {
   if (state_->prefetched.valid()) state_->prefetched.wait();
   return state_->lines_actor->GetVisibility() ? state_->segment_count : 0;
+}
+
+ToonRenderer::SilhouetteTiming ToonRenderer::silhouette_timing() const {
+  if (state_->prefetched.valid()) state_->prefetched.wait();
+  return state_->silhouette_timing;
 }
 
 bool ToonRenderer::prefetch_silhouettes() {

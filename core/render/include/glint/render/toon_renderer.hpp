@@ -93,6 +93,12 @@ class ToonRenderer {
   // Silhouette edges shown in the last frame, and the segments that drew them.
   std::size_t silhouette_edge_count() const;
   std::size_t silhouette_segment_count() const;
+  // Milliseconds the last frame that found new silhouettes spent finding them, and how long its
+  // render then waited for a worker that found them beside other work (prefetch_silhouettes).
+  struct SilhouetteTiming {
+    double find_ms = 0, wait_ms = 0;
+  };
+  SilhouetteTiming silhouette_timing() const;
   // Uniforms and silhouettes for the current camera; runs automatically before each render.
   void prepare_frame();
   // Starts finding the current camera's silhouettes on a worker thread, so that they are found
