@@ -157,9 +157,9 @@ struct ToonRenderer::State {
   int direction_smoothing = ToonRenderer::kDefaultDirectionSmoothing;
   std::unique_ptr<SilhouetteExtractor> silhouettes;
   SilhouetteStyle style;
-  Viewer silhouette_viewer;  // the viewer the current edges were extracted for
   bool silhouettes_dirty = true;
-  const Array<glm::uvec2>* silhouette_edges = nullptr;  // the extractor's, for that viewer
+  // The extractor's edges, for chain_key.viewer (unless dirty).
+  const Array<glm::uvec2>* silhouette_edges = nullptr;
   std::size_t silhouette_count = 0;
   // What the drawn segments depend on beyond the viewer: the view direction (perspective) and
   // the size of a pixel. Panning and rolling move the picture rigidly and keep them; a style
@@ -441,8 +441,7 @@ ToonRenderer::State::SilhouetteLines ToonRenderer::State::find_silhouettes(
 
 ToonRenderer::State::SilhouetteLines ToonRenderer::State::find_silhouette_lines(
     const SilhouetteRequest& r) {
-  if (silhouettes_dirty || !(r.key.viewer == silhouette_viewer)) {
-    silhouette_viewer = r.key.viewer;
+  if (silhouettes_dirty || !(r.key.viewer == chain_key.viewer)) {
     silhouette_edges = &silhouettes->extract(r.key.viewer);
     silhouette_count = silhouette_edges->size();
   }
