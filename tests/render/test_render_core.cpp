@@ -5,6 +5,7 @@
 #include <fstream>
 #include <random>
 #include <set>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -66,28 +67,33 @@ std::set<std::pair<Index, Index>> vtk_silhouette(vtkPolyData* pd, const Viewer& 
   return edges;
 }
 
-class SilhouetteAgainstVtk : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(SilhouetteAgainstVtk, SameEdgeSetForManyViewers) {
-  const Surface s(load_mesh(model_path(GetParam())).mesh);
+// Glint's edges against vtkPolyDataSilhouette's for random viewers around the surface, every
+// other one orthographic; at least `at_least` edges each.
+void expect_vtk_edge_sets(const Surface& s, unsigned seed, int viewers, std::size_t at_least,
+                          const std::string& what) {
   const auto pd = to_polydata(s.mesh());
   SilhouetteExtractor ours(s.mesh(), s.topology(), s.face_normals());
   const BoundingBox box = bounding_box(s.mesh());
   const glm::vec3 centre = 0.5f * (box.min + box.max);
-  std::mt19937 rng(17);
+  std::mt19937 rng(seed);
   std::normal_distribution<float> g;
-  for (int trial = 0; trial < 8; ++trial) {
+  for (int trial = 0; trial < viewers; ++trial) {
     const glm::vec3 d = glm::normalize(glm::vec3(g(rng), g(rng), g(rng)));
     const Viewer viewer = trial % 2 ? Viewer::orthographic(d)
                                     : Viewer::perspective(centre + 1.5f * box.diagonal() * d);
-    const Array<glm::uvec2>& edges = ours.extract(viewer);
     std::set<std::pair<Index, Index>> mine;
-    for (const glm::uvec2& e : edges)
+    for (const glm::uvec2& e : ours.extract(viewer))
       mine.emplace(e.x, e.y);
     const auto theirs = vtk_silhouette(pd, viewer);
-    EXPECT_GT(theirs.size(), 0u);
-    EXPECT_EQ(mine, theirs) << GetParam() << " viewer " << trial;
+    EXPECT_GE(theirs.size(), at_least) << what;
+    EXPECT_EQ(mine, theirs) << what << " viewer " << trial;
   }
+}
+
+class SilhouetteAgainstVtk : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SilhouetteAgainstVtk, SameEdgeSetForManyViewers) {
+  expect_vtk_edge_sets(Surface(load_mesh(model_path(GetParam())).mesh), 17, 8, 1, GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, SilhouetteAgainstVtk,
@@ -95,6 +101,27 @@ INSTANTIATE_TEST_SUITE_P(Models, SilhouetteAgainstVtk,
                                            "cgal/man.off", "glmark2/bunny.obj",
                                            "cgal/elephant.off"),
                          [](const auto& model) { return test::model_test_name(model.param); });
+
+// The facing test keeps plane offsets from the middle of the mesh: millimetres, kilometres and
+// a model far from the origin must give VTK's edges too, in perspective and orthographic.
+TEST(SilhouetteAgainstVtk, SameEdgeSetInOtherUnitsAndFarFromTheOrigin) {
+  const TriangleMesh bear = load_mesh(model_path("cgal/bear.off")).mesh;
+  struct Placement {
+    float scale;
+    glm::vec3 offset;
+  };
+  for (const Placement& placement :
+       {Placement{0.001f, glm::vec3(0.f)}, Placement{1000.f, glm::vec3(0.f)},
+        Placement{1.f, glm::vec3(1e4f, -5e3f, 2e3f)},
+        Placement{100.f, glm::vec3(-2e5f, 3e4f, 1e5f)}}) {
+    TriangleMesh moved = bear;
+    for (glm::vec3& p : moved.positions)
+      p = placement.scale * p + placement.offset;
+    expect_vtk_edge_sets(Surface(std::move(moved)), 23, 6, 100,
+                         "scale " + std::to_string(placement.scale) + " offset "
+                             + std::to_string(placement.offset.x));
+  }
+}
 
 TEST(Silhouettes, BordersAndCreasesAreAdded) {
   const Surface s(load_mesh(model_path("cgal/mannequin-devil.off")).mesh);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <omp.h>
 
 #include <glm/geometric.hpp>
@@ -26,6 +27,22 @@ SilhouetteExtractor::SilhouetteExtractor(const TriangleMesh& mesh, const MeshTop
     }
   }
   facing_.resize(mesh.face_count());
+  // Plane offsets from the middle of the mesh's box, so that a mesh far from the origin keeps
+  // its precision and its limits.
+  glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
+  for (const glm::vec3& p : mesh.positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  origin_ = mesh.positions.empty() ? glm::vec3(0.f) : 0.5f * (lo + hi);
+  planes_.resize(mesh.face_count());
+  const auto nf = static_cast<std::ptrdiff_t>(mesh.face_count());
+#pragma omp parallel for schedule(static) if (nf > 65536)
+  for (std::ptrdiff_t f = 0; f < nf; ++f) {
+    const glm::vec3 p = mesh.positions[mesh.triangles[f].x] - origin_;
+    planes_[f] = {glm::dot(p, face_normals[f]),
+                  1e-4f * (std::abs(p.x) + std::abs(p.y) + std::abs(p.z))};
+  }
 }
 
 bool SilhouetteExtractor::facing_in_double(Index face, const glm::dvec3& view, bool perspective,
@@ -40,18 +57,28 @@ bool SilhouetteExtractor::facing_in_double(Index face, const glm::dvec3& view, b
 const Array<glm::uvec2>& SilhouetteExtractor::extract(const Viewer& viewer) {
   const bool perspective = viewer.kind == Viewer::Kind::Perspective;
   const glm::vec3 v = viewer.vector;
-  const float scale = perspective ? 0.f : glm::length(v);
   const auto nf = static_cast<std::ptrdiff_t>(mesh_.face_count());
   // Each face's facing as +1 / −1, or 0 when the value is so close to zero that rounding may
-  // have decided its sign; those are re-checked per edge in double precision.
+  // have decided its sign; those are re-checked per edge in double precision. In perspective
+  // (e − p)·n = (e − o)·n − (p − o)·n with the plane offsets found once; the limit
+  // 1e-4 (|e − o|₁ + |p − o|₁) is at least the per-face 1e-4 |e − p|₁ of the check it stands for.
+  if (perspective) {
+    const glm::vec3 eye = v - origin_;
+    const float eye_limit = 1e-4f * (std::abs(eye.x) + std::abs(eye.y) + std::abs(eye.z));
 #pragma omp parallel for schedule(static) if (nf > 65536)
-  for (std::ptrdiff_t f = 0; f < nf; ++f) {
-    const glm::vec3 towards = perspective ? v - mesh_.positions[mesh_.triangles[f].x] : v;
-    const float value = glm::dot(towards, face_normals_[f]);
-    const float limit =
-        perspective ? 1e-4f * (std::abs(towards.x) + std::abs(towards.y) + std::abs(towards.z))
-                    : 1e-4f * scale;
-    facing_[f] = value > limit ? 1 : (value < -limit ? -1 : 0);
+    for (std::ptrdiff_t f = 0; f < nf; ++f) {
+      const FacePlane& plane = planes_[f];
+      const float value = glm::dot(eye, face_normals_[f]) - plane.offset;
+      const float limit = eye_limit + plane.limit;
+      facing_[f] = value > limit ? 1 : (value < -limit ? -1 : 0);
+    }
+  } else {
+    const float limit = 1e-4f * glm::length(v);
+#pragma omp parallel for schedule(static) if (nf > 65536)
+    for (std::ptrdiff_t f = 0; f < nf; ++f) {
+      const float value = glm::dot(v, face_normals_[f]);
+      facing_[f] = value > limit ? 1 : (value < -limit ? -1 : 0);
+    }
   }
   const glm::dvec3 view = glm::dvec3(v);
   const auto ne = static_cast<std::ptrdiff_t>(manifold_edges_.size());
@@ -59,14 +86,19 @@ const Array<glm::uvec2>& SilhouetteExtractor::extract(const Viewer& viewer) {
   thread_results_.resize(std::size_t(threads));
 #pragma omp parallel num_threads(threads)
   {
-    Array<glm::uvec2>& mine = thread_results_[std::size_t(omp_get_thread_num())];
-    mine.clear();
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t e = 0; e < ne; ++e) {
+    // Each thread its own run of edges, in order. Every edge's index is written and the count
+    // moves on only for a silhouette edge: about one edge in eight is one on a raw scan, at
+    // random, which a branch would mispredict.
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    const std::ptrdiff_t begin = ne * t / team, end = ne * (t + 1) / team;
+    ThreadEdges& mine = thread_results_[std::size_t(t)];
+    mine.edges.resize(std::size_t(end - begin));
+    std::size_t count = 0;
+    for (std::ptrdiff_t e = begin; e < end; ++e) {
       const glm::uvec2 faces = manifold_faces_[e];
       const std::int8_t a = facing_[faces.x], b = facing_[faces.y];
       bool silhouette;
-      if (a != 0 && b != 0) {
+      if (a != 0 && b != 0) [[likely]] {
         silhouette = a != b;
       } else {
         const glm::uvec2 ab = manifold_edges_[e];
@@ -75,13 +107,16 @@ const Array<glm::uvec2>& SilhouetteExtractor::extract(const Viewer& viewer) {
         silhouette = facing_in_double(faces.x, view, perspective, m)
                      != facing_in_double(faces.y, view, perspective, m);
       }
-      if (silhouette) mine.push_back(manifold_edges_[e]);
+      mine.edges[count] = Index(e);
+      count += silhouette;
     }
+    mine.count = count;
   }
-  // Concatenated in edge order (static schedule), the same for any thread count.
+  // Concatenated in edge order, the same for any thread count.
   result_.assign(fixed_edges_.begin(), fixed_edges_.end());
-  for (const Array<glm::uvec2>& part : thread_results_)
-    result_.insert(result_.end(), part.begin(), part.end());
+  for (const ThreadEdges& part : thread_results_)
+    for (std::size_t k = 0; k < part.count; ++k)
+      result_.push_back(manifold_edges_[part.edges[k]]);
   return result_;
 }
 

@@ -41,8 +41,18 @@ class SilhouetteExtractor {
   Array<glm::uvec2> manifold_faces_;  // their two faces
   Array<glm::uvec2> fixed_edges_;     // borders and creases: shown whatever the viewer
   const Array<glm::vec3>& face_normals_;
+  struct FacePlane {
+    float offset;  // (p − origin_)·n for a corner p of the face
+    float limit;   // 1e-4 |p − origin_|₁: its share of the rounding limit
+  };
+  glm::vec3 origin_{0.f};
+  Array<FacePlane> planes_;    // per face, for this pose
   Array<std::int8_t> facing_;  // per face: +1 towards the viewer, −1 away, 0 too close to tell
-  std::vector<Array<glm::uvec2>> thread_results_;
+  struct ThreadEdges {
+    Array<Index> edges;  // indices into manifold_edges_; the first `count` are silhouettes
+    std::size_t count = 0;
+  };
+  std::vector<ThreadEdges> thread_results_;
   Array<glm::uvec2> result_;
 };
 
