@@ -151,12 +151,13 @@ struct SearchCounters {
 // An orbit step: the camera turns 2° about the focal point, as a left drag does (new
 // silhouettes, a new search for the new viewer).
 // The search and the silhouettes run side by side, one core each: `silhouettes_ms` is the
-// worker's time, `wait_ms` how long the render then waited for it.
+// worker's time, `wait_ms` how long the render then waited for it, `helped_chunks` how many
+// chunks of the search's loops the worker took once done.
 void BM_StudioOrbitFrame(benchmark::State& state) {
   StudioScene scene(int(state.range(0)));
   ui::StudioViewport& v = *scene.viewport;
   SearchCounters search;
-  double find_ms = 0, wait_ms = 0;
+  double find_ms = 0, wait_ms = 0, helped = 0;
   for (auto _ : state) {
     v.scene().renderer().camera()->Azimuth((search.steps / 10) % 2 ? -2.0 : 2.0);
     render_and_read(v);
@@ -164,10 +165,12 @@ void BM_StudioOrbitFrame(benchmark::State& state) {
     const ToonRenderer::SilhouetteTiming t = v.scene().renderer().silhouette_timing();
     find_ms += t.find_ms;
     wait_ms += t.wait_ms;
+    helped += double(t.helped_chunks);
   }
   search.report(state);
   state.counters["silhouettes_ms"] = find_ms / std::max(1, search.steps);
   state.counters["wait_ms"] = wait_ms / std::max(1, search.steps);
+  state.counters["helped_chunks"] = helped / std::max(1, search.steps);
 }
 
 // A light drag step: the light turns 1° a frame, one merged edit (a new search).

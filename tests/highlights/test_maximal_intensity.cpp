@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <thread>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include "glint/highlights/maximal_intensity.hpp"
 #include "glint/io/mesh_io.hpp"
 #include "glint/io/mesh_report.hpp"
+#include "glint/mesh/parallel.hpp"
 
 #include "models.hpp"
 #include "shapes.hpp"
@@ -223,6 +225,46 @@ TEST_P(RealModelCulling, IsSoundAgainstBruteForce) {
 
 INSTANTIATE_TEST_SUITE_P(Models, RealModelCulling, ::testing::ValuesIn(test::real_models()),
                          [](const auto& model) { return test::model_test_name(model.param); });
+
+// Studio's orbit runs the search beside the silhouettes' worker, which takes chunks of the
+// cull and the solve once it is done (ThreadLoan): the maxima, the faces solved and the counts
+// must be the search's own, whoever ran which chunk.
+TEST(MaximalIntensity, ASearchSharedWithALentThreadFindsTheSameMaxima) {
+  const Surface s(load_mesh(test::model_path("glmark2/bunny.obj")).mesh);
+  const BoundingBox box = bounding_box(s.mesh());
+  const glm::vec3 centre = 0.5f * (box.min + box.max);
+  const float size = box.diagonal();
+  MaximaFinder alone, shared;
+  std::size_t helped = 0;
+  for (int frame = 0; frame < 8; ++frame) {
+    const float a = 0.7f * float(frame);
+    const Illumination il{
+        Light::point(centre + 3.f * size * glm::vec3(std::cos(a), 0.5f, std::sin(a))),
+        Viewer::perspective(centre + glm::vec3(0.3f, 0.2f, 2.f) * size)};
+    const std::vector<IntensityMaximum> expected = alone.find(s, il);
+    std::vector<IntensityMaximum> found;
+    ThreadLoan loan;  // a new worker each frame, as Studio's
+    std::thread helper([&] { loan.help(); });
+    {
+      const ThreadLoan::Use use(&loan);
+      found = shared.find(s, il);
+    }
+    helper.join();  // the Use's end released it
+    helped += loan.chunks_helped();
+    ASSERT_FALSE(expected.empty()) << "frame " << frame;
+    ASSERT_EQ(found.size(), expected.size()) << "frame " << frame;
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      ASSERT_EQ(found[i].face, expected[i].face) << "frame " << frame;
+      ASSERT_EQ(found[i].position, expected[i].position) << "frame " << frame;
+      ASSERT_EQ(found[i].residual, expected[i].residual) << "frame " << frame;
+    }
+    EXPECT_EQ(shared.solved_faces(), alone.solved_faces()) << "frame " << frame;
+    EXPECT_EQ(shared.stats().after_facing_test, alone.stats().after_facing_test);
+    EXPECT_EQ(shared.stats().after_direction_test, alone.stats().after_direction_test);
+    EXPECT_EQ(shared.stats().accepted, alone.stats().accepted);
+  }
+  RecordProperty("chunks_helped", int(helped));
+}
 
 TEST(MaximalIntensity, FewFacesOfASphereReachTheSolve) {
   const Surface s(test::make_icosphere(6));  // 81,920 faces

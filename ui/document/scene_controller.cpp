@@ -116,16 +116,20 @@ void SceneController::prepare_frame() {
   // the search takes the other; the render waits for them. A small one's take less than
   // starting the worker (the bear's: 0.3 ms, against waits of a millisecond on a busy machine).
   constexpr std::size_t kSilhouettesBesideFrom = 65536;  // faces
-  const bool beside = !document_.has_clips()
-                      && document_.surface().mesh().face_count() >= kSilhouettesBesideFrom
-                      && renderer_->prefetch_silhouettes();
-  const OneThreadScope one_thread(beside);
-  const ShotScene::Frame& f = scene_->prepare(
-      keyed, shown, document_.frame(), camera_state(renderer_->camera()), renderer_->viewer(),
-      [&](const std::string& id) {
-        return TextureRef{textures.find(id), textures.version(id)};
-      },
-      !filter_.only_layer && !document_.changed_since_key().empty());
+  ThreadLoan* worker =
+      !document_.has_clips() && document_.surface().mesh().face_count() >= kSilhouettesBesideFrom
+          ? renderer_->prefetch_silhouettes()
+          : nullptr;
+  // The search on this core, its loops shared with the worker once that is done.
+  const ShotScene::Frame& f = [&]() -> const ShotScene::Frame& {
+    const ThreadLoan::Use search_beside(worker);
+    return scene_->prepare(
+        keyed, shown, document_.frame(), camera_state(renderer_->camera()), renderer_->viewer(),
+        [&](const std::string& id) {
+          return TextureRef{textures.find(id), textures.version(id)};
+        },
+        !filter_.only_layer && !document_.changed_since_key().empty());
+  }();
   stats_.pending = f.pending;
   if (f.pending) return;  // the last complete frame stays on show until this one is ready
   solved_ = f.solved;

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/mesh/elapsed.hpp"
+#include "glint/mesh/parallel_chunks.hpp"
 
 namespace glint {
 
@@ -136,6 +137,18 @@ struct detail::MaximaFrame {
     s.face_normal = face_normals[f];
     return s;
   }
+  // The same for the face at `i` in cluster order, from the clusters' copies of the pose.
+  FaceSample sample(const FaceClusters& fc, Index i) const {
+    const glm::uvec3& t = fc.corners[i];
+    FaceSample s;
+    for (int k = 0; k < 3; ++k) {
+      s.p[k] = fc.positions[t[k]];
+      s.n[k] = fc.vertex_normals[t[k]];
+      s.h[k] = halfway_vector(illumination, fc.positions[t[k]]);
+    }
+    s.face_normal = fc.face_normals[i];
+    return s;
+  }
 };
 
 namespace {
@@ -150,17 +163,17 @@ void scan_faces(const detail::MaximaFrame& frame, const FaceClusters& fc,
                 const MaximaOptions& options, const NormalCone& cone, bool uniform,
                 const glm::vec3& uniform_h, Index first, Index last, Facing facing,
                 bool direction_culled, CullCounts& counts, Array<Index>& survivors) {
+  // `survivors` gets positions in cluster order.
   for (Index i = first; i < last; ++i) {
     const Index f = fc.faces[i];
     if (!in_mask(options, f)) continue;
-    const glm::uvec3 t = fc.triangles[i];
+    const glm::uvec3 t = fc.corners[i];  // into the cluster-order copies of the pose
     FaceCorners<float> corners;
     corners.face_normal = fc.face_normals[i];
     bool have_halfway = false;
     auto load_halfway = [&] {
       for (int k = 0; k < 3; ++k)
-        corners.h[k] =
-            uniform ? uniform_h : halfway_vector(frame.illumination, frame.mesh.positions[t[k]]);
+        corners.h[k] = uniform ? uniform_h : halfway_vector(frame.illumination, fc.positions[t[k]]);
       have_halfway = true;
     };
     if (facing == Facing::Mixed) {
@@ -178,7 +191,7 @@ void scan_faces(const detail::MaximaFrame& frame, const FaceClusters& fc,
     ++counts.after_facing;
     if (direction_culled) continue;
     for (int k = 0; k < 3; ++k)
-      corners.n[k] = frame.vertex_normals[t[k]];
+      corners.n[k] = fc.vertex_normals[t[k]];
     if (!have_halfway) {
       // The cone's axis stands in for the corners' vectors; only undecided faces pay for
       // evaluating them.
@@ -193,7 +206,7 @@ void scan_faces(const detail::MaximaFrame& frame, const FaceClusters& fc,
     if (!have_halfway) load_halfway();
     if (direction_test_culls(corners)) continue;
     ++counts.after_direction;
-    survivors.push_back(f);
+    survivors.push_back(i);
   }
 }
 
@@ -220,15 +233,18 @@ void MaximaFinder::cull(const detail::MaximaFrame& frame, const FaceClusters& fc
   NormalCone uniform_cone;
   uniform_cone.axis = uniform_h;
   if (glm::length(uniform_h) > 0.f) uniform_cone.cos_half = 1.f;
-  thread_survivors_.resize(std::size_t(threads));
-  CullCounts total;
-#pragma omp parallel num_threads(threads)
-  {
-    Array<Index>& mine = thread_survivors_[std::size_t(omp_get_thread_num())];
+  // Chunks of clusters, taken by whichever thread is free (their costs differ widely); the
+  // survivors are sorted afterwards, so which thread culled what does not show.
+  constexpr std::size_t kClustersPerChunk = 64;
+  const std::size_t chunks = (std::size_t(n) + kClustersPerChunk - 1) / kClustersPerChunk;
+  if (chunk_survivors_.size() < chunks) chunk_survivors_.resize(chunks);
+  std::vector<CullCounts> worker_counts(static_cast<std::size_t>(chunk_workers(threads)));
+  auto cull_chunk = [&](std::size_t chunk, int worker) {
+    Array<Index>& mine = chunk_survivors_[chunk];
     mine.clear();
-    CullCounts counts;
-#pragma omp for schedule(dynamic, 64) nowait
-    for (std::ptrdiff_t c = 0; c < n; ++c) {
+    CullCounts& counts = worker_counts[std::size_t(worker)];
+    const auto end = std::min(n, std::ptrdiff_t((chunk + 1) * kClustersPerChunk));
+    for (auto c = std::ptrdiff_t(chunk * kClustersPerChunk); c < end; ++c) {
       const FaceCluster& cluster = fc.clusters[c];
       if (outside_ball(options, cluster)) continue;
       const NormalCone& cone = uniform ? uniform_cone : cones_[c];
@@ -265,17 +281,20 @@ void MaximaFinder::cull(const detail::MaximaFrame& frame, const FaceClusters& fc
                    group_culled, counts, mine);
       }
     }
-#pragma omp critical
-    {
-      total.faces += counts.faces;
-      total.after_facing += counts.after_facing;
-      total.after_direction += counts.after_direction;
-    }
+  };
+  for_each_chunk(chunks, threads, cull_chunk);
+  CullCounts total;
+  for (const CullCounts& counts : worker_counts) {
+    total.faces += counts.faces;
+    total.after_facing += counts.after_facing;
+    total.after_direction += counts.after_direction;
   }
+  // Chunk after chunk: in cluster order, whoever culled what.
   survivors_.clear();
-  for (const Array<Index>& list : thread_survivors_)
-    survivors_.insert(survivors_.end(), list.begin(), list.end());
-  std::sort(survivors_.begin(), survivors_.end());
+  for (std::size_t chunk = 0; chunk < chunks; ++chunk)
+    survivors_.insert(survivors_.end(), chunk_survivors_[chunk].begin(),
+                      chunk_survivors_[chunk].end());
+  survivor_clusters_ = &fc;
   stats_.faces = total.faces;
   stats_.after_facing_test = total.after_facing;
   stats_.after_direction_test = total.after_direction;
@@ -286,24 +305,43 @@ void MaximaFinder::solve(const detail::MaximaFrame& frame, const MaximaOptions& 
   const auto start = Clock::now();
   const auto n = static_cast<std::ptrdiff_t>(survivors_.size());
   const int threads = n > 4096 ? omp_get_max_threads() : 1;
-  std::vector<std::vector<IntensityMaximum>> found(static_cast<std::size_t>(threads));
-#pragma omp parallel num_threads(threads)
-  {
-    std::vector<IntensityMaximum>& mine = found[std::size_t(omp_get_thread_num())];
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const Index f = survivors_[i];
-      if (auto m = solve_face(frame.sample(f), f, options.exact);
+  // In chunks of faces, joined in chunk order: the candidates' order is the survivors' whoever
+  // solved them.
+  constexpr std::size_t kFacesPerChunk = 512;
+  const std::size_t chunks = (std::size_t(n) + kFacesPerChunk - 1) / kFacesPerChunk;
+  if (chunk_found_.size() < chunks) chunk_found_.resize(chunks);
+  auto solve_chunk = [&](std::size_t chunk, int) {
+    std::vector<IntensityMaximum>& mine = chunk_found_[chunk];
+    mine.clear();
+    const std::size_t end = std::min(std::size_t(n), (chunk + 1) * kFacesPerChunk);
+    for (std::size_t i = chunk * kFacesPerChunk; i < end; ++i) {
+      const Index at = survivors_[i];
+      const Index f = survivor_clusters_ ? survivor_clusters_->faces[at] : at;
+      if (auto m = solve_face(
+              survivor_clusters_ ? frame.sample(*survivor_clusters_, at) : frame.sample(f), f,
+              options.exact);
           m && lit_and_seen(frame.illumination, *m))
         mine.push_back(*m);
     }
-  }
+  };
+  for_each_chunk(chunks, threads, solve_chunk);
   candidates_.clear();
-  for (const auto& list : found)
-    candidates_.insert(candidates_.end(), list.begin(), list.end());
+  for (std::size_t chunk = 0; chunk < chunks; ++chunk)
+    candidates_.insert(candidates_.end(), chunk_found_[chunk].begin(), chunk_found_[chunk].end());
   stats_.solved = survivors_.size();
   stats_.accepted = candidates_.size();
   stats_.solve_ms = ms_since(start);
+}
+
+const Array<Index>& MaximaFinder::solved_faces() const {
+  if (!survivor_clusters_) return survivors_;
+  if (solved_faces_.size() != survivors_.size()) {
+    solved_faces_.resize(survivors_.size());
+    for (std::size_t i = 0; i < survivors_.size(); ++i)
+      solved_faces_[i] = survivor_clusters_->faces[survivors_[i]];
+    std::sort(solved_faces_.begin(), solved_faces_.end());
+  }
+  return solved_faces_;
 }
 
 void MaximaFinder::merge_adjacent(const TriangleMesh& mesh) {
@@ -412,6 +450,8 @@ const std::vector<IntensityMaximum>& MaximaFinder::find(const Surface& surface,
   const FaceClusters* clusters = options.cull ? &surface.clusters() : nullptr;
   const auto start = Clock::now();
   stats_ = {};
+  survivor_clusters_ = nullptr;
+  solved_faces_.clear();
   if (clusters) {
     cull(frame, *clusters, options);
   } else {

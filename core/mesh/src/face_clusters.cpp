@@ -85,8 +85,16 @@ void update_cluster_bounds(FaceClusters& fc, const TriangleMesh& mesh,
                            const Array<glm::vec3>& face_normals,
                            const Array<glm::vec3>& vertex_normals) {
   fc.face_normals.resize(fc.faces.size());
-  // Cluster by cluster, its faces' corners are gathered once (the vertex normals and positions
-  // lie scattered in memory); the cluster's bounds and its groups' are read from the copy.
+  fc.positions.resize(fc.vertices.size());
+  fc.vertex_normals.resize(fc.vertices.size());
+  const auto nv = static_cast<std::ptrdiff_t>(fc.vertices.size());
+#pragma omp parallel for schedule(static) if (nv > kParallelFrom)
+  for (std::ptrdiff_t j = 0; j < nv; ++j) {
+    fc.positions[j] = mesh.positions[fc.vertices[j]];
+    fc.vertex_normals[j] = vertex_normals[fc.vertices[j]];
+  }
+  // Cluster by cluster, its faces' corners are gathered once; the cluster's bounds and its
+  // groups' are read from the copy.
   const auto nc = static_cast<std::ptrdiff_t>(fc.clusters.size());
 #pragma omp parallel for schedule(static) if (nc * std::ptrdiff_t(kFacesPerCluster) > kParallelFrom)
   for (std::ptrdiff_t c = 0; c < nc; ++c) {
@@ -97,8 +105,8 @@ void update_cluster_bounds(FaceClusters& fc, const TriangleMesh& mesh,
       const Index at = cluster.first + Index(i);
       fc.face_normals[at] = face_normals[fc.faces[at]];
       for (int k = 0; k < 3; ++k) {
-        normals[3 * i + k] = vertex_normals[fc.triangles[at][k]];
-        corners[3 * i + k] = mesh.positions[fc.triangles[at][k]];
+        normals[3 * i + k] = fc.vertex_normals[fc.corners[at][k]];
+        corners[3 * i + k] = fc.positions[fc.corners[at][k]];
       }
     }
     const glm::vec3* cluster_normals = &fc.face_normals[cluster.first];
@@ -129,6 +137,17 @@ FaceClusters build_face_clusters(const TriangleMesh& mesh, const Array<glm::vec3
   fc.triangles.resize(fc.faces.size());
   for (std::size_t i = 0; i < fc.faces.size(); ++i)
     fc.triangles[i] = mesh.triangles[fc.faces[i]];
+  Array<Index> number(mesh.vertex_count(), kNoIndex);
+  fc.corners.resize(fc.faces.size());
+  for (std::size_t i = 0; i < fc.faces.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      Index& v = number[fc.triangles[i][k]];
+      if (v == kNoIndex) {
+        v = Index(fc.vertices.size());
+        fc.vertices.push_back(fc.triangles[i][k]);
+      }
+      fc.corners[i][k] = v;
+    }
   for (std::size_t first = 0; first < fc.faces.size(); first += kFacesPerCluster) {
     FaceCluster cluster;
     cluster.first = static_cast<Index>(first);

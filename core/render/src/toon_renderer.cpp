@@ -202,11 +202,22 @@ struct ToonRenderer::State {
   // Silhouettes being found on a worker for `prefetched_for`; the render waits for them.
   std::future<SilhouetteLines> prefetched;
   SilhouetteRequest prefetched_for;
+  // The worker, once done, lends itself to the caller's loops until released (join_prefetched).
+  std::unique_ptr<ThreadLoan> loan;
+  SilhouetteLines join_prefetched() {
+    loan->release();
+    return prefetched.get();
+  }
+  void wait_prefetched() const {
+    if (!prefetched.valid()) return;
+    loan->release();
+    prefetched.wait();
+  }
   ToonRenderer::SilhouetteTiming silhouette_timing;  // written by whoever finds them
   // Waits for a worker still running and drops what it found (the surface, its pose or the
   // style is about to change).
   void discard_prefetched() {
-    if (prefetched.valid()) prefetched.get();
+    if (prefetched.valid()) join_prefetched();
     prefetched = {};
     silhouettes_dirty = true;
   }
@@ -466,7 +477,7 @@ void ToonRenderer::State::update_silhouettes() {
   std::optional<SilhouetteLines> found;
   if (prefetched.valid()) {
     const auto start = std::chrono::steady_clock::now();
-    found = prefetched.get();
+    found = join_prefetched();
     silhouette_timing.wait_ms = ms_since(start);
     prefetched = {};
     // The camera moved between the prefetch and the render: find them again.
@@ -476,6 +487,7 @@ void ToonRenderer::State::update_silhouettes() {
   if (!found) {
     if (silhouettes_answer(r)) return;
     silhouette_timing.wait_ms = 0;
+    silhouette_timing.helped_chunks = 0;
     found = find_silhouettes(r);
   }
   lines->SetPoints(found->points);
@@ -819,34 +831,38 @@ Viewer ToonRenderer::viewer() const {
 }
 
 std::size_t ToonRenderer::silhouette_edge_count() const {
-  if (state_->prefetched.valid()) state_->prefetched.wait();
+  state_->wait_prefetched();
   return state_->lines_actor->GetVisibility() ? state_->silhouette_count : 0;
 }
 
 std::size_t ToonRenderer::silhouette_segment_count() const {
-  if (state_->prefetched.valid()) state_->prefetched.wait();
+  state_->wait_prefetched();
   return state_->lines_actor->GetVisibility() ? state_->segment_count : 0;
 }
 
 ToonRenderer::SilhouetteTiming ToonRenderer::silhouette_timing() const {
-  if (state_->prefetched.valid()) state_->prefetched.wait();
+  state_->wait_prefetched();
   return state_->silhouette_timing;
 }
 
-bool ToonRenderer::prefetch_silhouettes() {
+ThreadLoan* ToonRenderer::prefetch_silhouettes() {
   State& s = *state_;
   if (s.prefetched.valid() || !s.silhouettes_visible() || !s.surface
       || s.pose_id != s.surface->pose_id())
-    return false;
+    return nullptr;
   const State::SilhouetteRequest r = s.silhouette_request();
-  if (s.silhouettes_answer(r)) return false;
+  if (s.silhouettes_answer(r)) return nullptr;
   s.prefetched_for = r;
-  s.prefetched = std::async(std::launch::async, [&s, r] {
+  s.loan = std::make_unique<ThreadLoan>();
+  s.prefetched = std::async(std::launch::async, [&s, r, loan = s.loan.get()] {
     // One core: the caller's search takes the other meanwhile (see prefetch_silhouettes()).
     const OneThreadScope one_thread;
-    return s.find_silhouettes(r);
+    State::SilhouetteLines found = s.find_silhouettes(r);
+    loan->help();
+    s.silhouette_timing.helped_chunks = loan->chunks_helped();
+    return found;
   });
-  return true;
+  return s.loan.get();
 }
 
 void ToonRenderer::prepare_frame() {

@@ -126,8 +126,9 @@ class MaximaFinder {
                                           MaximaOptions options = {});
   const MaximaStats& stats() const { return stats_; }
   // Faces that reached the solve in the last call (all faces for brute force), in face order.
-  const Array<Index>& solved_faces() const { return survivors_; }
-  // Every accepted solution of the last call, before points in adjacent faces were merged.
+  const Array<Index>& solved_faces() const;
+  // Every accepted solution of the last call, before points in adjacent faces were merged (in
+  // the clusters' face order when it culled).
   const std::vector<IntensityMaximum>& accepted() const { return candidates_; }
 
  private:
@@ -136,11 +137,16 @@ class MaximaFinder {
   void solve(const detail::MaximaFrame& frame, const MaximaOptions& options);
   void merge_adjacent(const TriangleMesh& mesh);
 
-  Array<glm::vec3> halfway_;  // per vertex, brute force only
-  Array<NormalCone> cones_;   // per cluster: where its halfway vectors lie
-  std::vector<Array<Index>> thread_survivors_;
+  Array<glm::vec3> halfway_;                   // per vertex, brute force only
+  Array<NormalCone> cones_;                    // per cluster: where its halfway vectors lie
+  std::vector<Array<Index>> chunk_survivors_;  // the cull's, per chunk of clusters
+  // Faces to solve: positions in the cluster order of survivor_clusters_ when the last call
+  // culled, else face indices.
   Array<Index> survivors_;
+  const FaceClusters* survivor_clusters_ = nullptr;
+  mutable Array<Index> solved_faces_;  // survivors_ as faces, in face order (solved_faces())
   std::vector<IntensityMaximum> candidates_;
+  std::vector<std::vector<IntensityMaximum>> chunk_found_;  // the solve's, per chunk of faces
   std::vector<IntensityMaximum> maxima_;
   Array<Index> group_;          // per accepted candidate: the first candidate of its merged group
   Array<Index> maximum_group_;  // per maximum: its group

@@ -53,6 +53,13 @@ struct FaceClusters {
   // pose).
   Array<glm::uvec3> triangles;
   Array<glm::vec3> face_normals;
+  // The vertices in order of first use by the faces in cluster order (per mesh), each face's
+  // corners numbered so (per mesh), and the positions and unit vertex normals of the current pose
+  // in that order: neighbouring faces read neighbouring memory, whatever order the mesh's own
+  // vertices are in (a scan's or a subdivision's are scattered).
+  Array<Index> vertices;
+  Array<glm::uvec3> corners;
+  Array<glm::vec3> positions, vertex_normals;
 };
 
 // 1 − min_ij Ni·Nj over a face's three vertex normals: bounds how far the interpolated normal's

@@ -14,6 +14,7 @@
 #include "glint/highlights/halfway.hpp"
 #include "glint/highlights/silhouette_edges.hpp"
 #include "glint/highlights/toon_ramp.hpp"
+#include "glint/mesh/parallel.hpp"
 #include "glint/mesh/surface.hpp"
 #include "glint/render/render_layer.hpp"
 
@@ -97,6 +98,7 @@ class ToonRenderer {
   // render then waited for a worker that found them beside other work (prefetch_silhouettes).
   struct SilhouetteTiming {
     double find_ms = 0, wait_ms = 0;
+    std::size_t helped_chunks = 0;  // of the caller's loops, run by the worker once it was done
   };
   SilhouetteTiming silhouette_timing() const;
   // Uniforms and silhouettes for the current camera; runs automatically before each render.
@@ -105,7 +107,10 @@ class ToonRenderer {
   // while the caller does other work for the frame (the highlight search); the next render
   // waits for them, or finds them again if the camera moved meanwhile. The caller must not
   // change the surface's pose before that render (the renderer's own setters wait first).
-  bool prefetch_silhouettes();
+  // Returns the worker's loan (null when nothing was started): done with the silhouettes, it
+  // helps with the caller's loops under a ThreadLoan::Use until the Use ends or the renderer
+  // waits for it.
+  ThreadLoan* prefetch_silhouettes();
 
  private:
   struct State;
