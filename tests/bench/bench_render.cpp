@@ -131,7 +131,7 @@ glm::vec3 orbit(std::int64_t frame, const BoundingBox& box) {
 
 void BM_SilhouetteGlint(benchmark::State& state) {
   const Surface& s = surface_for(state.range(0));
-  SilhouetteExtractor extractor(s.mesh(), s.topology(), s.face_normals());
+  SilhouetteExtractor extractor(s.mesh(), s.topology(), s.face_normals(), {}, &s.clusters());
   const BoundingBox box = bounding_box(s.mesh());
   std::int64_t frame = 0;
   std::size_t edges = 0;
@@ -145,7 +145,7 @@ void BM_SilhouetteGlint(benchmark::State& state) {
 // orbiting; the extraction is outside the timing.
 void BM_SilhouetteChains(benchmark::State& state) {
   const Surface& s = surface_for(state.range(0));
-  SilhouetteExtractor extractor(s.mesh(), s.topology(), s.face_normals());
+  SilhouetteExtractor extractor(s.mesh(), s.topology(), s.face_normals(), {}, &s.clusters());
   SilhouetteChains chains;
   const BoundingBox box = bounding_box(s.mesh());
   std::int64_t frame = 0;
@@ -162,7 +162,7 @@ void BM_SilhouetteChains(benchmark::State& state) {
     mapping.pixels_per_unit = 2.0 * 0.7 * kHeight;
     state.ResumeTiming();
     edges = extracted.size();
-    segments = chains.simplify(extracted, s.mesh().positions, mapping).size();
+    segments = chains.simplify(extracted, extractor.positions(), mapping).size();
   }
   state.counters["edges"] = double(edges);
   state.counters["segments"] = double(segments);

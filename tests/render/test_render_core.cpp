@@ -68,11 +68,15 @@ std::set<std::pair<Index, Index>> vtk_silhouette(vtkPolyData* pd, const Viewer& 
 }
 
 // Glint's edges against vtkPolyDataSilhouette's for random viewers around the surface, every
-// other one orthographic; at least `at_least` edges each.
+// other one orthographic; at least `at_least` edges each. Both in the mesh's order and in the
+// face clusters' (as the renderer extracts them), whose vertex numbers map back to the mesh's.
 void expect_vtk_edge_sets(const Surface& s, unsigned seed, int viewers, std::size_t at_least,
                           const std::string& what) {
   const auto pd = to_polydata(s.mesh());
   SilhouetteExtractor ours(s.mesh(), s.topology(), s.face_normals());
+  SilhouetteExtractor clustered(s.mesh(), s.topology(), s.face_normals(), {}, &s.clusters());
+  ASSERT_NE(clustered.mesh_vertices(), nullptr);
+  const Array<Index>& to_mesh = *clustered.mesh_vertices();
   const BoundingBox box = bounding_box(s.mesh());
   const glm::vec3 centre = 0.5f * (box.min + box.max);
   std::mt19937 rng(seed);
@@ -81,12 +85,17 @@ void expect_vtk_edge_sets(const Surface& s, unsigned seed, int viewers, std::siz
     const glm::vec3 d = glm::normalize(glm::vec3(g(rng), g(rng), g(rng)));
     const Viewer viewer = trial % 2 ? Viewer::orthographic(d)
                                     : Viewer::perspective(centre + 1.5f * box.diagonal() * d);
-    std::set<std::pair<Index, Index>> mine;
+    std::set<std::pair<Index, Index>> mine, in_cluster_order;
     for (const glm::uvec2& e : ours.extract(viewer))
       mine.emplace(e.x, e.y);
+    for (const glm::uvec2& e : clustered.extract(viewer)) {
+      const Index a = to_mesh[e.x], b = to_mesh[e.y];
+      in_cluster_order.emplace(std::min(a, b), std::max(a, b));
+    }
     const auto theirs = vtk_silhouette(pd, viewer);
     EXPECT_GE(theirs.size(), at_least) << what;
     EXPECT_EQ(mine, theirs) << what << " viewer " << trial;
+    EXPECT_EQ(in_cluster_order, theirs) << what << " viewer " << trial << ", cluster order";
   }
 }
 
@@ -123,15 +132,55 @@ TEST(SilhouetteAgainstVtk, SameEdgeSetInOtherUnitsAndFarFromTheOrigin) {
   }
 }
 
+// An extractor for a later pose takes the last one's layout (edges, faces, borders in cluster
+// order) and finds what a fresh extractor of that pose finds; one with other options builds
+// its own.
+TEST(Silhouettes, ALaterPoseReusesTheLayoutAndFindsTheSameEdges) {
+  const TriangleMesh devil = load_mesh(model_path("cgal/mannequin-devil.off")).mesh;
+  Surface s(devil);
+  SilhouetteOptions options;
+  options.border_edges = true;
+  options.crease_angle_degrees = 50.f;
+  const SilhouetteExtractor rest(s.mesh(), s.topology(), s.face_normals(), options, &s.clusters());
+  Array<glm::vec3> bent = devil.positions;
+  const BoundingBox box = bounding_box(devil);
+  for (glm::vec3& p : bent)
+    p.y += 0.15f * box.diagonal() * std::sin(4.f * (p.x - box.min.x) / box.diagonal());
+  s.set_positions(std::move(bent));
+  SilhouetteExtractor reused(s.mesh(), s.topology(), s.face_normals(), options, &s.clusters(),
+                             rest.layout());
+  SilhouetteExtractor fresh(s.mesh(), s.topology(), s.face_normals(), options, &s.clusters());
+  EXPECT_EQ(reused.layout(), rest.layout());
+  EXPECT_NE(fresh.layout(), rest.layout());
+  for (const Viewer& v : {Viewer::orthographic(glm::normalize(glm::vec3(0.3f, 0.2f, 1.f))),
+                          Viewer::perspective(0.5f * (box.min + box.max)
+                                              + box.diagonal() * glm::vec3(1.f, 0.5f, 1.5f))}) {
+    const Array<glm::uvec2> expected = fresh.extract(v);
+    EXPECT_GT(expected.size(), 100u);
+    EXPECT_EQ(reused.extract(v), expected);
+  }
+  SilhouetteOptions no_borders = options;
+  no_borders.border_edges = false;
+  const SilhouetteExtractor other(s.mesh(), s.topology(), s.face_normals(), no_borders,
+                                  &s.clusters(), rest.layout());
+  EXPECT_NE(other.layout(), rest.layout()) << "a layout with borders does not fit without";
+  const SilhouetteExtractor unclustered(s.mesh(), s.topology(), s.face_normals(), options, nullptr,
+                                        rest.layout());
+  EXPECT_NE(unclustered.layout(), rest.layout()) << "nor one in cluster order the mesh's";
+}
+
 TEST(Silhouettes, BordersAndCreasesAreAdded) {
   const Surface s(load_mesh(model_path("cgal/mannequin-devil.off")).mesh);
   SilhouetteOptions borders;
   borders.border_edges = true;
   SilhouetteExtractor plain(s.mesh(), s.topology(), s.face_normals());
   SilhouetteExtractor with_borders(s.mesh(), s.topology(), s.face_normals(), borders);
+  SilhouetteExtractor clustered_borders(s.mesh(), s.topology(), s.face_normals(), borders,
+                                        &s.clusters());
   const Viewer v = Viewer::orthographic({0, 0, 1});
   const std::size_t n = plain.extract(v).size();
   EXPECT_EQ(with_borders.extract(v).size(), n + s.topology().boundary_edges);
+  EXPECT_EQ(clustered_borders.extract(v).size(), n + s.topology().boundary_edges);
   // A cube's twelve edges are all creases above 60°.
   const Surface cube(load_mesh(model_path("cgal/cube.off")).mesh);
   SilhouetteOptions creases;
@@ -142,6 +191,15 @@ TEST(Silhouettes, BordersAndCreasesAreAdded) {
        sharp.extract(Viewer::orthographic(glm::normalize(glm::vec3(1, 2, 3)))))
     edges.emplace(e.x, e.y);
   EXPECT_EQ(edges.size(), 12u);
+  SilhouetteExtractor clustered(cube.mesh(), cube.topology(), cube.face_normals(), creases,
+                                &cube.clusters());
+  std::set<std::pair<Index, Index>> in_cluster_order;
+  for (const glm::uvec2& e :
+       clustered.extract(Viewer::orthographic(glm::normalize(glm::vec3(1, 2, 3))))) {
+    const Index a = (*clustered.mesh_vertices())[e.x], b = (*clustered.mesh_vertices())[e.y];
+    in_cluster_order.emplace(std::min(a, b), std::max(a, b));
+  }
+  EXPECT_EQ(in_cluster_order, edges);
 }
 
 std::filesystem::path write_bytes(const std::string& name, const std::string& bytes) {

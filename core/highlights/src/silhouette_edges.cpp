@@ -1,5 +1,6 @@
 #include "glint/highlights/silhouette_edges.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -9,46 +10,120 @@
 
 namespace glint {
 
+struct SilhouetteExtractor::Layout {
+  bool border_edges = false;
+  const Array<Index>* vertices = nullptr;  // the clusters' numbering, or null: the mesh's
+  std::size_t face_count = 0, vertex_count = 0;
+  Array<glm::uvec2> manifold_edges;  // vertex pairs
+  Array<glm::uvec2> manifold_faces;  // their two faces
+  Array<glm::uvec2> border_edges_found;
+
+  Layout(const TriangleMesh& mesh, const MeshTopology& topology, bool borders,
+         const FaceClusters* clusters)
+      : border_edges(borders),
+        vertices(clusters ? &clusters->vertices : nullptr),
+        face_count(mesh.face_count()),
+        vertex_count(mesh.vertex_count()) {
+    // With clusters, faces by their place in cluster order and vertices by the clusters' numbers.
+    Array<Index> face_at, vertex_at;
+    if (clusters) {
+      face_at.resize(mesh.face_count());
+      for (std::size_t i = 0; i < clusters->faces.size(); ++i)
+        face_at[clusters->faces[i]] = Index(i);
+      vertex_at.resize(mesh.vertex_count());
+      for (std::size_t i = 0; i < clusters->vertices.size(); ++i)
+        vertex_at[clusters->vertices[i]] = Index(i);
+    }
+    auto edge = [&](std::size_t e) {
+      const glm::uvec2 ab = topology.edges[e];
+      if (!clusters) return ab;
+      const Index a = vertex_at[ab.x], b = vertex_at[ab.y];
+      return glm::uvec2(std::min(a, b), std::max(a, b));
+    };
+    for (std::size_t e = 0; e < topology.edges.size(); ++e) {
+      if (topology.is_manifold(e)) {
+        glm::uvec2 faces = topology.edge_faces[e];
+        if (clusters) faces = {face_at[faces.x], face_at[faces.y]};
+        manifold_edges.push_back(edge(e));
+        manifold_faces.push_back(faces);
+      } else if (borders && topology.is_boundary(e)) {
+        border_edges_found.push_back(edge(e));
+      }
+    }
+    if (clusters) order_by_first_vertex();
+  }
+
+  bool fits(const TriangleMesh& mesh, bool borders, const FaceClusters* clusters) const {
+    return border_edges == borders && vertices == (clusters ? &clusters->vertices : nullptr)
+           && face_count == mesh.face_count() && vertex_count == mesh.vertex_count();
+  }
+
+  // A counting sort on the smaller vertex: the clusters number vertices along the surface, so
+  // the edges, their faces and the silhouette found follow it too.
+  void order_by_first_vertex() {
+    std::vector<Index> start(vertex_count + 1, 0);
+    for (const glm::uvec2& e : manifold_edges)
+      ++start[e.x + 1];
+    for (std::size_t v = 0; v < vertex_count; ++v)
+      start[v + 1] += start[v];
+    Array<glm::uvec2> edges(manifold_edges.size()), faces(manifold_faces.size());
+    for (std::size_t e = 0; e < manifold_edges.size(); ++e) {
+      const Index at = start[manifold_edges[e].x]++;
+      edges[at] = manifold_edges[e];
+      faces[at] = manifold_faces[e];
+    }
+    manifold_edges = std::move(edges);
+    manifold_faces = std::move(faces);
+  }
+};
+
 SilhouetteExtractor::SilhouetteExtractor(const TriangleMesh& mesh, const MeshTopology& topology,
                                          const Array<glm::vec3>& face_normals,
-                                         const SilhouetteOptions& options)
-    : mesh_(mesh), face_normals_(face_normals) {
-  const float crease_cos = std::cos(options.crease_angle_degrees * 3.14159265358979f / 180.f);
-  for (std::size_t e = 0; e < topology.edges.size(); ++e) {
-    const glm::uvec2 faces = topology.edge_faces[e];
-    if (topology.is_manifold(e)) {
-      manifold_edges_.push_back(topology.edges[e]);
-      manifold_faces_.push_back(faces);
-      if (options.crease_angle_degrees > 0.f
-          && glm::dot(face_normals[faces.x], face_normals[faces.y]) < crease_cos)
-        fixed_edges_.push_back(topology.edges[e]);
-    } else if (options.border_edges && topology.is_boundary(e)) {
-      fixed_edges_.push_back(topology.edges[e]);
+                                         const SilhouetteOptions& options,
+                                         const FaceClusters* clusters,
+                                         std::shared_ptr<const Layout> layout)
+    : positions_(clusters ? clusters->positions : mesh.positions),
+      triangles_(clusters ? clusters->corners : mesh.triangles),
+      face_normals_(clusters ? clusters->face_normals : face_normals),
+      vertices_(clusters ? &clusters->vertices : nullptr),
+      layout_(
+          layout && layout->fits(mesh, options.border_edges, clusters)
+              ? std::move(layout)
+              : std::make_shared<const Layout>(mesh, topology, options.border_edges, clusters)) {
+  fixed_edges_ = layout_->border_edges_found;
+  if (options.crease_angle_degrees > 0.f) {
+    const float crease_cos = std::cos(options.crease_angle_degrees * 3.14159265358979f / 180.f);
+    for (std::size_t e = 0; e < layout_->manifold_edges.size(); ++e) {
+      const glm::uvec2 faces = layout_->manifold_faces[e];
+      if (glm::dot(face_normals_[faces.x], face_normals_[faces.y]) < crease_cos)
+        fixed_edges_.push_back(layout_->manifold_edges[e]);
     }
   }
   facing_.resize(mesh.face_count());
   // Plane offsets from the middle of the mesh's box, so that a mesh far from the origin keeps
   // its precision and its limits.
   glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
-  for (const glm::vec3& p : mesh.positions) {
+  for (const glm::vec3& p : positions_) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
-  origin_ = mesh.positions.empty() ? glm::vec3(0.f) : 0.5f * (lo + hi);
+  origin_ = positions_.empty() ? glm::vec3(0.f) : 0.5f * (lo + hi);
   planes_.resize(mesh.face_count());
   const auto nf = static_cast<std::ptrdiff_t>(mesh.face_count());
 #pragma omp parallel for schedule(static) if (nf > 65536)
   for (std::ptrdiff_t f = 0; f < nf; ++f) {
-    const glm::vec3 p = mesh.positions[mesh.triangles[f].x] - origin_;
-    planes_[f] = {glm::dot(p, face_normals[f]),
+    const glm::vec3 p = positions_[triangles_[f].x] - origin_;
+    planes_[f] = {glm::dot(p, face_normals_[f]),
                   1e-4f * (std::abs(p.x) + std::abs(p.y) + std::abs(p.z))};
   }
 }
 
+SilhouetteExtractor::~SilhouetteExtractor() = default;
+
 bool SilhouetteExtractor::facing_in_double(Index face, const glm::dvec3& view, bool perspective,
                                            const glm::dvec3& midpoint) const {
-  const glm::uvec3& t = mesh_.triangles[face];
-  const glm::dvec3 a = mesh_.positions[t.x], b = mesh_.positions[t.y], c = mesh_.positions[t.z];
+  const glm::uvec3& t = triangles_[face];
+  const glm::dvec3 a = positions_[t.x], b = positions_[t.y], c = positions_[t.z];
   const glm::dvec3 n = glm::cross(b - a, c - a);
   const glm::dvec3 towards = perspective ? view - midpoint : view;
   return glm::dot(towards, n) > 0.0;
@@ -57,7 +132,7 @@ bool SilhouetteExtractor::facing_in_double(Index face, const glm::dvec3& view, b
 const Array<glm::uvec2>& SilhouetteExtractor::extract(const Viewer& viewer) {
   const bool perspective = viewer.kind == Viewer::Kind::Perspective;
   const glm::vec3 v = viewer.vector;
-  const auto nf = static_cast<std::ptrdiff_t>(mesh_.face_count());
+  const auto nf = static_cast<std::ptrdiff_t>(triangles_.size());
   // Each face's facing as +1 / −1, or 0 when the value is so close to zero that rounding may
   // have decided its sign; those are re-checked per edge in double precision. In perspective
   // (e − p)·n = (e − o)·n − (p − o)·n with the plane offsets found once; the limit
@@ -81,7 +156,9 @@ const Array<glm::uvec2>& SilhouetteExtractor::extract(const Viewer& viewer) {
     }
   }
   const glm::dvec3 view = glm::dvec3(v);
-  const auto ne = static_cast<std::ptrdiff_t>(manifold_edges_.size());
+  const Array<glm::uvec2>& manifold_edges = layout_->manifold_edges;
+  const Array<glm::uvec2>& manifold_faces = layout_->manifold_faces;
+  const auto ne = static_cast<std::ptrdiff_t>(manifold_edges.size());
   const int threads = ne > 131072 ? omp_get_max_threads() : 1;
   thread_results_.resize(std::size_t(threads));
 #pragma omp parallel num_threads(threads)
@@ -95,15 +172,14 @@ const Array<glm::uvec2>& SilhouetteExtractor::extract(const Viewer& viewer) {
     mine.edges.resize(std::size_t(end - begin));
     std::size_t count = 0;
     for (std::ptrdiff_t e = begin; e < end; ++e) {
-      const glm::uvec2 faces = manifold_faces_[e];
+      const glm::uvec2 faces = manifold_faces[e];
       const std::int8_t a = facing_[faces.x], b = facing_[faces.y];
       bool silhouette;
       if (a != 0 && b != 0) [[likely]] {
         silhouette = a != b;
       } else {
-        const glm::uvec2 ab = manifold_edges_[e];
-        const glm::dvec3 m =
-            0.5 * (glm::dvec3(mesh_.positions[ab.x]) + glm::dvec3(mesh_.positions[ab.y]));
+        const glm::uvec2 ab = manifold_edges[e];
+        const glm::dvec3 m = 0.5 * (glm::dvec3(positions_[ab.x]) + glm::dvec3(positions_[ab.y]));
         silhouette = facing_in_double(faces.x, view, perspective, m)
                      != facing_in_double(faces.y, view, perspective, m);
       }
@@ -116,7 +192,7 @@ const Array<glm::uvec2>& SilhouetteExtractor::extract(const Viewer& viewer) {
   result_.assign(fixed_edges_.begin(), fixed_edges_.end());
   for (const ThreadEdges& part : thread_results_)
     for (std::size_t k = 0; k < part.count; ++k)
-      result_.push_back(manifold_edges_[part.edges[k]]);
+      result_.push_back(manifold_edges[part.edges[k]]);
   return result_;
 }
 

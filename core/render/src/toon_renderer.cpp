@@ -156,6 +156,7 @@ struct ToonRenderer::State {
   CurvatureOptions curvature_options;       // of the field given with the surface
   int direction_smoothing = ToonRenderer::kDefaultDirectionSmoothing;
   std::unique_ptr<SilhouetteExtractor> silhouettes;
+  std::shared_ptr<const SilhouetteExtractor::Layout> silhouette_layout;  // of `surface`
   SilhouetteStyle style;
   bool silhouettes_dirty = true;
   // The extractor's edges, for chain_key.viewer (unless dirty).
@@ -264,8 +265,13 @@ struct ToonRenderer::State {
     SilhouetteOptions options;
     options.border_edges = style.border_edges;
     options.crease_angle_degrees = style.crease_angle_degrees;
+    // In the face clusters' order (the search builds them anyway): a large mesh's vertices may
+    // lie scattered in memory, the clusters' copies of the pose do not.
+    // A new pose of the same surface keeps the edges' layout (silhouette_layout).
     silhouettes = std::make_unique<SilhouetteExtractor>(surface->mesh(), surface->topology(),
-                                                        surface->face_normals(), options);
+                                                        surface->face_normals(), options,
+                                                        &surface->clusters(), silhouette_layout);
+    silhouette_layout = silhouettes->layout();
     silhouette_edges = nullptr;  // the old extractor's
     silhouettes_dirty = true;
   }
@@ -462,7 +468,7 @@ ToonRenderer::State::SilhouetteLines ToonRenderer::State::find_silhouette_lines(
   ChainSimplification simplification;
   simplification.tolerance_px = r.simplify_px;
   return make_lines(
-      chains.simplify(*silhouette_edges, surface->mesh().positions, r.mapping, simplification),
+      chains.simplify(*silhouette_edges, silhouettes->positions(), r.mapping, simplification),
       r.mesh_points);
 }
 
@@ -499,7 +505,8 @@ ToonRenderer::State::SilhouetteLines ToonRenderer::State::make_lines(const Array
                                                                      const float* mesh_points) {
   // The lines carry only the vertices they use: llvmpipe's vertex stage runs over an indexed
   // draw's whole index range, which the mesh's points would make every vertex of the mesh.
-  line_points.start(surface->mesh().vertex_count());
+  // The edges are in the extractor's numbering; the points come from the mesh's.
+  line_points.start(silhouettes->positions().size());
   vtkNew<vtkIdTypeArray> offsets, connectivity;
   offsets->SetNumberOfValues(vtkIdType(edges.size() + 1));
   connectivity->SetNumberOfValues(vtkIdType(2 * edges.size()));
@@ -516,8 +523,11 @@ ToonRenderer::State::SilhouetteLines ToonRenderer::State::make_lines(const Array
   points->SetDataTypeToFloat();
   points->SetNumberOfPoints(vtkIdType(used.size()));
   float* xyz = static_cast<float*>(points->GetVoidPointer(0));
-  for (std::size_t k = 0; k < used.size(); ++k)
-    std::copy_n(mesh_points + 3 * std::size_t(used[k]), 3, xyz + 3 * k);
+  const Array<Index>* to_mesh = silhouettes->mesh_vertices();
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    const std::size_t v = to_mesh ? (*to_mesh)[used[k]] : used[k];
+    std::copy_n(mesh_points + 3 * v, 3, xyz + 3 * k);
+  }
   out.cells = vtkSmartPointer<vtkCellArray>::New();
   out.cells->SetData(offsets, connectivity);
   out.segments = edges.size();
@@ -730,6 +740,7 @@ void ToonRenderer::set_surface(const Surface& surface, const CurvatureField& cur
   // extracts this mesh's (VTK's bounds of the lines would read and write past the new points).
   s.lines->SetLines(vtkNew<vtkCellArray>());
   s.silhouette_count = s.segment_count = 0;
+  s.silhouette_layout.reset();  // another mesh's
   s.make_silhouettes();
   s.regions_uploaded = false;  // one texel per face of this mesh
   s.upload_regions();
