@@ -132,9 +132,9 @@ TEST(SilhouetteAgainstVtk, SameEdgeSetInOtherUnitsAndFarFromTheOrigin) {
   }
 }
 
-// An extractor for a later pose takes the last one's layout (edges, faces, borders in cluster
-// order) and finds what a fresh extractor of that pose finds; one with other options builds
-// its own.
+// An extractor for a later pose or other options takes the last one's layout (edges, faces,
+// borders in cluster order) and finds what a fresh extractor of that pose finds; one in the
+// mesh's own order builds its own.
 TEST(Silhouettes, ALaterPoseReusesTheLayoutAndFindsTheSameEdges) {
   const TriangleMesh devil = load_mesh(model_path("cgal/mannequin-devil.off")).mesh;
   Surface s(devil);
@@ -161,9 +161,15 @@ TEST(Silhouettes, ALaterPoseReusesTheLayoutAndFindsTheSameEdges) {
   }
   SilhouetteOptions no_borders = options;
   no_borders.border_edges = false;
-  const SilhouetteExtractor other(s.mesh(), s.topology(), s.face_normals(), no_borders,
-                                  &s.clusters(), rest.layout());
-  EXPECT_NE(other.layout(), rest.layout()) << "a layout with borders does not fit without";
+  SilhouetteExtractor other(s.mesh(), s.topology(), s.face_normals(), no_borders, &s.clusters(),
+                            rest.layout());
+  SilhouetteExtractor other_fresh(s.mesh(), s.topology(), s.face_normals(), no_borders,
+                                  &s.clusters());
+  EXPECT_EQ(other.layout(), rest.layout());
+  const Viewer front = Viewer::orthographic({0.f, 0.f, 1.f});
+  const std::size_t without = other.extract(front).size();
+  EXPECT_EQ(without, other_fresh.extract(front).size());
+  EXPECT_EQ(reused.extract(front).size(), without + s.topology().boundary_edges);
   const SilhouetteExtractor unclustered(s.mesh(), s.topology(), s.face_normals(), options, nullptr,
                                         rest.layout());
   EXPECT_NE(unclustered.layout(), rest.layout()) << "nor one in cluster order the mesh's";

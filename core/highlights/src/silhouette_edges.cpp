@@ -11,17 +11,14 @@
 namespace glint {
 
 struct SilhouetteExtractor::Layout {
-  bool border_edges = false;
   const Array<Index>* vertices = nullptr;  // the clusters' numbering, or null: the mesh's
   std::size_t face_count = 0, vertex_count = 0;
   Array<glm::uvec2> manifold_edges;  // vertex pairs
   Array<glm::uvec2> manifold_faces;  // their two faces
-  Array<glm::uvec2> border_edges_found;
+  Array<glm::uvec2> border_edges;
 
-  Layout(const TriangleMesh& mesh, const MeshTopology& topology, bool borders,
-         const FaceClusters* clusters)
-      : border_edges(borders),
-        vertices(clusters ? &clusters->vertices : nullptr),
+  Layout(const TriangleMesh& mesh, const MeshTopology& topology, const FaceClusters* clusters)
+      : vertices(clusters ? &clusters->vertices : nullptr),
         face_count(mesh.face_count()),
         vertex_count(mesh.vertex_count()) {
     // With clusters, faces by their place in cluster order and vertices by the clusters' numbers.
@@ -40,40 +37,38 @@ struct SilhouetteExtractor::Layout {
       const Index a = vertex_at[ab.x], b = vertex_at[ab.y];
       return glm::uvec2(std::min(a, b), std::max(a, b));
     };
-    for (std::size_t e = 0; e < topology.edges.size(); ++e) {
+    // Where each manifold edge goes: in topology order, or with clusters sorted (counting sort)
+    // on its smaller vertex, which the clusters number along the surface, so that the edges,
+    // their faces and the silhouettes found follow it too.
+    const std::size_t ne = topology.edges.size();
+    std::vector<Index> start(clusters ? vertex_count + 1 : 0, 0);
+    std::size_t manifold = 0;
+    for (std::size_t e = 0; e < ne; ++e) {
       if (topology.is_manifold(e)) {
-        glm::uvec2 faces = topology.edge_faces[e];
-        if (clusters) faces = {face_at[faces.x], face_at[faces.y]};
-        manifold_edges.push_back(edge(e));
-        manifold_faces.push_back(faces);
-      } else if (borders && topology.is_boundary(e)) {
-        border_edges_found.push_back(edge(e));
+        ++manifold;
+        if (clusters) ++start[edge(e).x + 1];
+      } else if (topology.is_boundary(e)) {
+        border_edges.push_back(edge(e));
       }
     }
-    if (clusters) order_by_first_vertex();
-  }
-
-  bool fits(const TriangleMesh& mesh, bool borders, const FaceClusters* clusters) const {
-    return border_edges == borders && vertices == (clusters ? &clusters->vertices : nullptr)
-           && face_count == mesh.face_count() && vertex_count == mesh.vertex_count();
-  }
-
-  // A counting sort on the smaller vertex: the clusters number vertices along the surface, so
-  // the edges, their faces and the silhouette found follow it too.
-  void order_by_first_vertex() {
-    std::vector<Index> start(vertex_count + 1, 0);
-    for (const glm::uvec2& e : manifold_edges)
-      ++start[e.x + 1];
-    for (std::size_t v = 0; v < vertex_count; ++v)
+    for (std::size_t v = 0; v + 1 < start.size(); ++v)
       start[v + 1] += start[v];
-    Array<glm::uvec2> edges(manifold_edges.size()), faces(manifold_faces.size());
-    for (std::size_t e = 0; e < manifold_edges.size(); ++e) {
-      const Index at = start[manifold_edges[e].x]++;
-      edges[at] = manifold_edges[e];
-      faces[at] = manifold_faces[e];
+    manifold_edges.resize(manifold);
+    manifold_faces.resize(manifold);
+    Index next = 0;
+    for (std::size_t e = 0; e < ne; ++e) {
+      if (!topology.is_manifold(e)) continue;
+      const glm::uvec2 ab = edge(e);
+      const Index at = clusters ? start[ab.x]++ : next++;
+      const glm::uvec2 faces = topology.edge_faces[e];
+      manifold_edges[at] = ab;
+      manifold_faces[at] = clusters ? glm::uvec2(face_at[faces.x], face_at[faces.y]) : faces;
     }
-    manifold_edges = std::move(edges);
-    manifold_faces = std::move(faces);
+  }
+
+  bool fits(const TriangleMesh& mesh, const FaceClusters* clusters) const {
+    return vertices == (clusters ? &clusters->vertices : nullptr) && face_count == mesh.face_count()
+           && vertex_count == mesh.vertex_count();
   }
 };
 
@@ -86,11 +81,10 @@ SilhouetteExtractor::SilhouetteExtractor(const TriangleMesh& mesh, const MeshTop
       triangles_(clusters ? clusters->corners : mesh.triangles),
       face_normals_(clusters ? clusters->face_normals : face_normals),
       vertices_(clusters ? &clusters->vertices : nullptr),
-      layout_(
-          layout && layout->fits(mesh, options.border_edges, clusters)
-              ? std::move(layout)
-              : std::make_shared<const Layout>(mesh, topology, options.border_edges, clusters)) {
-  fixed_edges_ = layout_->border_edges_found;
+      layout_(layout && layout->fits(mesh, clusters)
+                  ? std::move(layout)
+                  : std::make_shared<const Layout>(mesh, topology, clusters)) {
+  if (options.border_edges) fixed_edges_ = layout_->border_edges;
   if (options.crease_angle_degrees > 0.f) {
     const float crease_cos = std::cos(options.crease_angle_degrees * 3.14159265358979f / 180.f);
     for (std::size_t e = 0; e < layout_->manifold_edges.size(); ++e) {

@@ -34,8 +34,8 @@ class SilhouetteExtractor {
   // chains made from them, however scattered the mesh's own vertex order is (a raw scan's).
   //
   // What depends on the mesh alone (its edges, their faces, its borders, in that order) is the
-  // extractor's layout: an extractor for a later pose of the same mesh, options and clusters may
-  // take the last one's instead of finding it again (a 1.2M-triangle mesh: 30 ms).
+  // extractor's layout: an extractor for a later pose or other options on the same mesh and
+  // clusters may take the last one's instead of finding it again.
   struct Layout;
   SilhouetteExtractor(const TriangleMesh& mesh, const MeshTopology& topology,
                       const Array<glm::vec3>& face_normals, const SilhouetteOptions& options = {},
