@@ -233,8 +233,8 @@ void MaximaFinder::cull(const detail::MaximaFrame& frame, const FaceClusters& fc
   NormalCone uniform_cone;
   uniform_cone.axis = uniform_h;
   if (glm::length(uniform_h) > 0.f) uniform_cone.cos_half = 1.f;
-  // Chunks of clusters, taken by whichever thread is free (their costs differ widely); the
-  // survivors are sorted afterwards, so which thread culled what does not show.
+  // Chunks of clusters, taken by whichever thread is free (their costs differ widely); each
+  // chunk keeps its own survivors, joined in chunk order below, so who culled what does not show.
   constexpr std::size_t kClustersPerChunk = 64;
   const std::size_t chunks = (std::size_t(n) + kClustersPerChunk - 1) / kClustersPerChunk;
   if (chunk_survivors_.size() < chunks) chunk_survivors_.resize(chunks);

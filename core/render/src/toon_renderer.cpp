@@ -266,8 +266,8 @@ struct ToonRenderer::State {
     options.border_edges = style.border_edges;
     options.crease_angle_degrees = style.crease_angle_degrees;
     // In the face clusters' order (the search builds them anyway): a large mesh's vertices may
-    // lie scattered in memory, the clusters' copies of the pose do not.
-    // A new pose of the same surface keeps the edges' layout (silhouette_layout).
+    // lie scattered in memory, the clusters' copies of the pose do not. A new pose or style of
+    // the same surface keeps the edges' layout (silhouette_layout).
     silhouettes = std::make_unique<SilhouetteExtractor>(surface->mesh(), surface->topology(),
                                                         surface->face_normals(), options,
                                                         &surface->clusters(), silhouette_layout);
