@@ -20,6 +20,7 @@ glint_core_room(io
     src/ply_parse.cpp
     src/polygon_soup.cpp
     src/polygon_triangulation.cpp
+    src/reader_errors.cpp
     src/scene_import.cpp
     src/sha256.cpp
     src/sidecar.cpp

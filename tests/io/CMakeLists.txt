@@ -5,6 +5,7 @@ glint_core_tests(glint_io_tests
   test_bad_input.cpp
   test_character_shots.cpp
   test_mesh_sequences.cpp
+  test_fbx_conversion.cpp
   test_file_set.cpp
   test_mesh_io.cpp
   test_open_model.cpp
@@ -17,5 +18,8 @@ glint_core_tests(glint_io_tests
   test_sidecar_keys.cpp
   test_every_model.cpp
 )
-# OpenMesh's readers are the independent reference the parsers are compared with.
-target_link_libraries(glint_io_tests PRIVATE OpenMeshCore nlohmann_json::nlohmann_json)
+# OpenMesh's readers are the independent reference the parsers are compared with; assimp's
+# exporter writes a real character as FBX.
+find_package(assimp REQUIRED)
+target_link_libraries(glint_io_tests PRIVATE OpenMeshCore nlohmann_json::nlohmann_json
+                                             assimp::assimp)

@@ -24,6 +24,7 @@
 #include "glint/mesh/error.hpp"
 
 #include "polygon_triangulation.hpp"
+#include "reader_errors.hpp"
 
 namespace glint::detail {
 
@@ -74,6 +75,23 @@ class ConfinedFiles : public Assimp::DefaultIOSystem {
 // The extension assimp knows the format by: Glint's name for it, but for Collada.
 const char* assimp_hint(MeshFormat format) {
   return format == MeshFormat::Collada ? "dae" : to_string(format);
+}
+
+// The reader's name as users know it, for the report.
+const char* reader_name(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::Gltf:
+    case MeshFormat::Glb:
+      return "glTF";
+    case MeshFormat::Fbx:
+      return "FBX";
+    case MeshFormat::Collada:
+      return "Collada";
+    case MeshFormat::B3d:
+      return "B3D";
+    default:
+      return to_string(format);
+  }
 }
 
 void configure(Assimp::Importer& importer) {
@@ -500,7 +518,7 @@ class Flattener {
 
 LoadedMesh flatten(const aiScene* scene, const Assimp::Importer& importer,
                    const ConfinedFiles& files, MeshFormat format, const std::string& name,
-                   std::string_view head) {
+                   std::string_view head, const ReaderErrors& errors) {
   if (!scene) {
     std::string reason = std::string("cannot be read as ") + to_string(format) + ": ";
     if (!files.refused().empty())
@@ -516,6 +534,8 @@ LoadedMesh flatten(const aiScene* scene, const Assimp::Importer& importer,
   out.report.format = format;
   out.report.binary = binary_file(format, head);
   Flattener(*scene, name).run(out);
+  for (std::string& w : errors.warnings(reader_name(format)))
+    out.report.warnings.push_back(std::move(w));
   return out;
 }
 
@@ -536,12 +556,14 @@ LoadedMesh import_scene(const std::filesystem::path& file, MeshFormat format) {
   auto* files = new ConfinedFiles(absolute.parent_path());
   importer.SetIOHandler(files);  // the importer owns and deletes it
   char head[32] = {};
+  const ReaderErrors errors;
   if (Assimp::IOStream* in = files->Open(absolute.string().c_str(), "rb")) {
     in->Read(head, 1, sizeof head);
     files->Close(in);
   }
   const aiScene* scene = importer.ReadFile(absolute.string(), kSteps);
-  return flatten(scene, importer, *files, format, name, std::string_view(head, sizeof head));
+  return flatten(scene, importer, *files, format, name, std::string_view(head, sizeof head),
+                 errors);
 }
 
 LoadedMesh import_scene_from_bytes(std::string_view bytes, MeshFormat format,
@@ -551,9 +573,10 @@ LoadedMesh import_scene_from_bytes(std::string_view bytes, MeshFormat format,
   configure(importer);
   auto* files = new ConfinedFiles({});
   importer.SetIOHandler(files);
+  const ReaderErrors errors;
   const aiScene* scene =
       importer.ReadFileFromMemory(bytes.data(), bytes.size(), kSteps, assimp_hint(format));
-  return flatten(scene, importer, *files, format, name, bytes.substr(0, 32));
+  return flatten(scene, importer, *files, format, name, bytes.substr(0, 32), errors);
 }
 
 }  // namespace glint::detail
