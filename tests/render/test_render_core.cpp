@@ -175,6 +175,52 @@ TEST(Silhouettes, ALaterPoseReusesTheLayoutAndFindsTheSameEdges) {
   EXPECT_NE(unclustered.layout(), rest.layout()) << "nor one in cluster order the mesh's";
 }
 
+// A surface that adopts a pose from another surface of the mesh (Studio's posing thread) takes
+// that surface's clusters, ordered by its own first pose: a layout made in the old order must
+// not be taken for them, and the edges found must be VTK's on the posed mesh.
+TEST(Silhouettes, APoseAdoptedWithClustersOfAnotherOrderGetsItsOwnLayout) {
+  const TriangleMesh devil = load_mesh(model_path("cgal/mannequin-devil.off")).mesh;
+  Surface view(devil);
+  const SilhouetteExtractor rest(view.mesh(), view.topology(), view.face_normals(), {},
+                                 &view.clusters());
+  const Array<Index> rest_order = view.clusters().faces;
+  const std::uint64_t rest_order_id = view.clusters().order;
+
+  Array<glm::vec3> bent = devil.positions;
+  const BoundingBox box = bounding_box(devil);
+  for (glm::vec3& p : bent)
+    p.y += 0.3f * box.diagonal() * std::sin(6.f * (p.x - box.min.x) / box.diagonal());
+  Surface posing(devil);
+  posing.set_positions(Array<glm::vec3>(bent));  // its clusters are ordered on the bent pose
+  view.adopt_pose(posing.copy_pose({}));
+  ASSERT_NE(view.clusters().faces, rest_order) << "the test needs clusters of another order";
+  EXPECT_NE(view.clusters().order, rest_order_id);
+
+  SilhouetteExtractor adopted(view.mesh(), view.topology(), view.face_normals(), {},
+                              &view.clusters(), rest.layout());
+  EXPECT_NE(adopted.layout(), rest.layout());
+  const Array<Index>& to_mesh = *adopted.mesh_vertices();
+  TriangleMesh posed = devil;
+  posed.positions = bent;
+  const auto pd = to_polydata(posed);
+  for (const Viewer& v : {Viewer::orthographic(glm::normalize(glm::vec3(0.3f, 0.2f, 1.f))),
+                          Viewer::perspective(0.5f * (box.min + box.max)
+                                              + box.diagonal() * glm::vec3(1.f, 0.5f, 1.5f))}) {
+    std::set<std::pair<Index, Index>> found;
+    for (const glm::uvec2& e : adopted.extract(v)) {
+      const Index a = to_mesh[e.x], b = to_mesh[e.y];
+      found.emplace(std::min(a, b), std::max(a, b));
+    }
+    const auto theirs = vtk_silhouette(pd, v);
+    EXPECT_GT(theirs.size(), 100u);
+    EXPECT_EQ(found, theirs);
+  }
+  // A later pose of the same clusters still takes the adopted pose's layout.
+  SilhouetteExtractor again(view.mesh(), view.topology(), view.face_normals(), {}, &view.clusters(),
+                            adopted.layout());
+  EXPECT_EQ(again.layout(), adopted.layout());
+}
+
 TEST(Silhouettes, BordersAndCreasesAreAdded) {
   const Surface s(load_mesh(model_path("cgal/mannequin-devil.off")).mesh);
   SilhouetteOptions borders;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "glint/highlights/direction_field.hpp"
+#include "glint/highlights/silhouette_edges.hpp"
 #include "glint/io/mesh_io.hpp"
 #include "glint/io/sidecar.hpp"
 #include "glint/mesh/bounds.hpp"
@@ -87,6 +88,39 @@ TEST(ToonRendererPoses, DirectionsFollowThePoseWhileAHalfwayLayerIsDrawn) {
   s.set_positions(bent(-0.2f));
   r.update_pose();
   EXPECT_EQ(r.tangent_directions(), expected());
+}
+
+// Studio poses a character on a thread of its own and the drawn surface adopts each pose, with
+// the posing surface's clusters (ordered on its own first pose). The renderer keeps its edges'
+// layout across poses; after an adopted pose the outline must still be the posed mesh's:
+// as many edges as a fresh extraction on that pose finds for the same camera.
+TEST(ToonRendererPoses, AnAdoptedPoseIsOutlinedAsThatPose) {
+  const TriangleMesh devil = load_mesh(test::model_path("cgal/mannequin-devil.off")).mesh;
+  Surface view(devil);
+  ToonRenderer r;
+  r.set_surface(view, view.curvature({}));
+  r.prepare_frame();
+  const auto fresh_count = [&] {
+    const SilhouetteStyle style;  // the renderer's, borders and creases too
+    SilhouetteOptions options;
+    options.border_edges = style.border_edges;
+    options.crease_angle_degrees = style.crease_angle_degrees;
+    SilhouetteExtractor fresh(view.mesh(), view.topology(), view.face_normals(), options);
+    return fresh.extract(r.viewer()).size();
+  };
+  EXPECT_EQ(r.silhouette_edge_count(), fresh_count());
+
+  const BoundingBox box = bounding_box(devil);
+  Array<glm::vec3> bent = devil.positions;
+  for (glm::vec3& p : bent)
+    p.y += 0.3f * box.diagonal() * std::sin(6.f * (p.x - box.min.x) / box.diagonal());
+  Surface posing(devil);
+  posing.set_positions(std::move(bent));
+  view.adopt_pose(posing.copy_pose({}));
+  r.update_pose();
+  r.prepare_frame();
+  EXPECT_GT(fresh_count(), 100u);
+  EXPECT_EQ(r.silhouette_edge_count(), fresh_count());
 }
 
 }  // namespace

@@ -11,14 +11,14 @@
 namespace glint {
 
 struct SilhouetteExtractor::Layout {
-  const Array<Index>* vertices = nullptr;  // the clusters' numbering, or null: the mesh's
+  std::uint64_t order = 0;  // the clusters' order (FaceClusters::order), or 0: the mesh's
   std::size_t face_count = 0, vertex_count = 0;
   Array<glm::uvec2> manifold_edges;  // vertex pairs
   Array<glm::uvec2> manifold_faces;  // their two faces
   Array<glm::uvec2> border_edges;
 
   Layout(const TriangleMesh& mesh, const MeshTopology& topology, const FaceClusters* clusters)
-      : vertices(clusters ? &clusters->vertices : nullptr),
+      : order(clusters ? clusters->order : 0),
         face_count(mesh.face_count()),
         vertex_count(mesh.vertex_count()) {
     // With clusters, faces by their place in cluster order and vertices by the clusters' numbers.
@@ -67,7 +67,7 @@ struct SilhouetteExtractor::Layout {
   }
 
   bool fits(const TriangleMesh& mesh, const FaceClusters* clusters) const {
-    return vertices == (clusters ? &clusters->vertices : nullptr) && face_count == mesh.face_count()
+    return order == (clusters ? clusters->order : 0) && face_count == mesh.face_count()
            && vertex_count == mesh.vertex_count();
   }
 };

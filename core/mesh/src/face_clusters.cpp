@@ -1,6 +1,7 @@
 #include "glint/mesh/face_clusters.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 
@@ -132,7 +133,9 @@ void update_cluster_bounds(FaceClusters& fc, const TriangleMesh& mesh,
 FaceClusters build_face_clusters(const TriangleMesh& mesh, const Array<glm::vec3>& face_normals,
                                  const Array<glm::vec3>& vertex_normals) {
   static_assert(kFacesPerCluster % kFacesPerGroup == 0, "groups must tile clusters");
+  static std::atomic<std::uint64_t> orders{0};
   FaceClusters fc;
+  fc.order = ++orders;
   fc.faces = face_order(mesh);
   fc.triangles.resize(fc.faces.size());
   for (std::size_t i = 0; i < fc.faces.size(); ++i)

@@ -34,8 +34,10 @@ class SilhouetteExtractor {
   // chains made from them, however scattered the mesh's own vertex order is (a raw scan's).
   //
   // What depends on the mesh alone (its edges, their faces, its borders, in that order) is the
-  // extractor's layout: an extractor for a later pose or other options on the same mesh and
-  // clusters may take the last one's instead of finding it again.
+  // extractor's layout: an extractor for a later pose or other options on the same mesh may
+  // take the last one's instead of finding it again. A layout given is used only when it was
+  // made in the same order (no clusters, or clusters of the same FaceClusters::order); otherwise
+  // the extractor makes its own.
   struct Layout;
   SilhouetteExtractor(const TriangleMesh& mesh, const MeshTopology& topology,
                       const Array<glm::vec3>& face_normals, const SilhouetteOptions& options = {},

@@ -6,6 +6,7 @@
 // also a bounding sphere. The maximal-intensity search rejects whole clusters, then groups, with
 // these bounds before it looks at single faces.
 
+#include <cstdint>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -60,6 +61,11 @@ struct FaceClusters {
   Array<Index> vertices;
   Array<glm::uvec3> corners;
   Array<glm::vec3> positions, vertex_normals;
+  // Which order of faces and vertices this is: a number of its own for every
+  // build_face_clusters(), kept by copies and by update_cluster_bounds(). Two surfaces of one
+  // mesh order it by their own first poses, and a surface that adopts another's pose takes its
+  // clusters: what was laid out in cluster numbers (silhouette edges) fits only the same order.
+  std::uint64_t order = 0;
 };
 
 // 1 − min_ij Ni·Nj over a face's three vertex normals: bounds how far the interpolated normal's
