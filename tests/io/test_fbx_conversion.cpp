@@ -162,10 +162,10 @@ TEST(FbxConversion, TheConvertedNinjaPosesAsTheB3dAtEveryCommonKey) {
   const Conversion c = convert_ninja(folder, true);
   const LoadedMesh b3d = load_mesh(test::model_path("irrlicht/ninja.b3d"));
   const LoadedMesh fbx = load_mesh(c.fbx);
-  // (The reader still refuses the vertex colours the exporter writes, and says so; Glint reads
-  // no colours.)
+  // The reader also refuses the normals and colours the exporter writes, which Glint does not
+  // read: nothing to report.
   for (const std::string& w : fbx.report.warnings)
-    EXPECT_EQ(w.find("keyframes"), std::string::npos) << w;
+    EXPECT_EQ(w.find("left out"), std::string::npos) << w;
   ASSERT_EQ(fbx.mesh.face_count(), b3d.mesh.face_count());
   ASSERT_EQ(fbx.mesh.positions.size(), b3d.mesh.positions.size());
   EXPECT_EQ(fbx.scene.bones.size(), 21u);

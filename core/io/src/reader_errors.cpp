@@ -31,6 +31,16 @@ void install_logger_once() {
   std::call_once(once, [] { Assimp::DefaultLogger::set(new ErrorsToCollector); });
 }
 
+// The FBX reader's trouble with a layer of vertex data that Glint never reads (the file's
+// normals, colours, UVs, tangents: Glint makes its own normals) changes nothing Glint shows.
+bool about_unread_vertex_data(const std::string& message) {
+  if (message.find("vertex layer element") == std::string::npos) return false;
+  for (const char* layer : {"LayerElementNormal", "LayerElementColor", "LayerElementUV",
+                            "LayerElementTangent", "LayerElementBinormal"})
+    if (message.find(layer) != std::string::npos) return true;
+  return false;
+}
+
 std::string trimmed(std::string s) {
   const auto first = s.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) return {};
@@ -51,6 +61,7 @@ ReaderErrors::~ReaderErrors() {
 
 void ReaderErrors::add(const char* message) {
   std::string text = message ? message : "";
+  if (about_unread_vertex_data(text)) return;
   std::string place;
   // assimp's readers put the place in parentheses: "FBX-DOM (TOK_KEY, line 2178, col 16) the
   // keyframes are not in ascending order". The reason is what follows them.

@@ -2,7 +2,8 @@
 // What assimp's readers log as errors while they still return a scene. Each is a piece of the
 // file they could not read and left out: an FBX animation curve whose key times do not increase,
 // for one, which takes the keys of a joint out of its clip without failing the import. Glint
-// reports them with the file's other findings instead of letting them pass in silence.
+// reports them with the file's other findings instead of letting them pass in silence, all but
+// those about vertex data Glint never reads (the file's normals, colours, UVs).
 //
 // assimp has one logger for the whole process. Glint installs its own, once, which passes each
 // error to the collector of the thread it was logged on; imports on other threads, and errors
