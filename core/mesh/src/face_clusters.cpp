@@ -137,20 +137,19 @@ FaceClusters build_face_clusters(const TriangleMesh& mesh, const Array<glm::vec3
   FaceClusters fc;
   fc.order = ++orders;
   fc.faces = face_order(mesh);
-  fc.triangles.resize(fc.faces.size());
-  for (std::size_t i = 0; i < fc.faces.size(); ++i)
-    fc.triangles[i] = mesh.triangles[fc.faces[i]];
   Array<Index> number(mesh.vertex_count(), kNoIndex);
   fc.corners.resize(fc.faces.size());
-  for (std::size_t i = 0; i < fc.faces.size(); ++i)
+  for (std::size_t i = 0; i < fc.faces.size(); ++i) {
+    const glm::uvec3& t = mesh.triangles[fc.faces[i]];
     for (int k = 0; k < 3; ++k) {
-      Index& v = number[fc.triangles[i][k]];
+      Index& v = number[t[k]];
       if (v == kNoIndex) {
         v = Index(fc.vertices.size());
-        fc.vertices.push_back(fc.triangles[i][k]);
+        fc.vertices.push_back(t[k]);
       }
       fc.corners[i][k] = v;
     }
+  }
   for (std::size_t first = 0; first < fc.faces.size(); first += kFacesPerCluster) {
     FaceCluster cluster;
     cluster.first = static_cast<Index>(first);

@@ -81,8 +81,9 @@ std::optional<SurfaceHit> pick_surface(const Surface& surface, const Ray& ray) {
   const float length2 = glm::dot(ray.direction, ray.direction);
   if (!(length2 > 0.f)) return std::nullopt;
   const float inv_length2 = 1.f / length2;
+  // The clusters' copies of the pose, in their own numbering: a cluster's corners lie together.
   const FaceClusters& clusters = surface.clusters();
-  const TriangleMesh& mesh = surface.mesh();
+  const Array<glm::vec3>& positions = clusters.positions;
   float best = std::numeric_limits<float>::infinity();
   std::optional<std::pair<Index, glm::vec3>> found;
   for (const FaceCluster& c : clusters.clusters) {
@@ -90,9 +91,8 @@ std::optional<SurfaceHit> pick_surface(const Surface& surface, const Ray& ray) {
     // a triangle the brute force finds.
     if (!ray_meets_sphere(ray, inv_length2, c.centre, c.radius * 1.0001f + 1e-6f, best)) continue;
     for (Index k = c.first; k < c.last; ++k) {
-      const glm::uvec3 t = clusters.triangles[k];
-      const auto hit =
-          intersect_triangle(ray, mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
+      const glm::uvec3 t = clusters.corners[k];
+      const auto hit = intersect_triangle(ray, positions[t.x], positions[t.y], positions[t.z]);
       if (hit && hit->x < best) {
         best = hit->x;
         found = {{clusters.faces[k], *hit}};

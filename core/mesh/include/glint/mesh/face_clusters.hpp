@@ -49,10 +49,8 @@ struct FaceClusters {
   Array<FaceCluster> clusters;
   // groups[g] bounds faces [g·kFacesPerGroup, (g+1)·kFacesPerGroup) of the cluster order.
   Array<NormalBounds> groups;
-  // Copies in cluster order of what the per-frame search reads per face, so that it streams
-  // through memory instead of gathering: corner indices (per mesh) and unit face normals (per
-  // pose).
-  Array<glm::uvec3> triangles;
+  // Unit face normals of the current pose in cluster order, so that the per-frame search streams
+  // through memory instead of gathering.
   Array<glm::vec3> face_normals;
   // The vertices in order of first use by the faces in cluster order (per mesh), each face's
   // corners numbered so (per mesh), and the positions and unit vertex normals of the current pose

@@ -2,7 +2,6 @@
 // Loops cut into chunks that whichever worker is free takes next: OpenMP's threads, or a thread
 // and the one lent to it (ThreadLoan). Include only where OpenMP is enabled.
 
-#include <algorithm>
 #include <cstddef>
 #include <omp.h>
 
