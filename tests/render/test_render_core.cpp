@@ -215,7 +215,13 @@ TEST(Silhouettes, APoseAdoptedWithClustersOfAnotherOrderGetsItsOwnLayout) {
     EXPECT_GT(theirs.size(), 100u);
     EXPECT_EQ(found, theirs);
   }
-  // A later pose of the same clusters still takes the adopted pose's layout.
+  // The posing surface's next pose keeps its clusters' order: its extractor takes the layout
+  // made for the first adopted pose.
+  Array<glm::vec3> bent_more = bent;
+  for (glm::vec3& p : bent_more)
+    p.z += 0.1f * box.diagonal() * std::cos(3.f * (p.y - box.min.y) / box.diagonal());
+  posing.set_positions(std::move(bent_more));
+  view.adopt_pose(posing.copy_pose({}));
   SilhouetteExtractor again(view.mesh(), view.topology(), view.face_normals(), {}, &view.clusters(),
                             adopted.layout());
   EXPECT_EQ(again.layout(), adopted.layout());
