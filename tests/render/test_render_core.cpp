@@ -1,6 +1,7 @@
 // Render-module pieces that need no GL context: silhouettes against vtkPolyDataSilhouette, PNG
 // input, built-in textures.
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -175,56 +176,73 @@ TEST(Silhouettes, ALaterPoseReusesTheLayoutAndFindsTheSameEdges) {
   EXPECT_NE(unclustered.layout(), rest.layout()) << "nor one in cluster order the mesh's";
 }
 
-// A surface that adopts a pose from another surface of the mesh (Studio's posing thread) takes
-// that surface's clusters, ordered by its own first pose: a layout made in the old order must
-// not be taken for them, and the edges found must be VTK's on the posed mesh.
-TEST(Silhouettes, APoseAdoptedWithClustersOfAnotherOrderGetsItsOwnLayout) {
+// Glint's edges in the clusters' numbering, mapped back to the mesh's and sorted.
+std::set<std::pair<Index, Index>> mesh_edges(SilhouetteExtractor& e, const Viewer& v) {
+  const Array<Index>& to_mesh = *e.mesh_vertices();
+  std::set<std::pair<Index, Index>> out;
+  for (const glm::uvec2& edge : e.extract(v)) {
+    const Index a = to_mesh[edge.x], b = to_mesh[edge.y];
+    out.emplace(std::min(a, b), std::max(a, b));
+  }
+  return out;
+}
+
+// Studio's posing thread poses a surface of its own and the drawn surface adopts each pose with
+// that surface's clusters. Every surface of a mesh orders its clusters on the rest pose,
+// whatever pose it met first, so an adopted pose keeps the drawn surface's order and its edges'
+// layout. Clusters of another order (found on another pose) get a layout of their own, and the
+// edges found are VTK's on the posed mesh either way.
+TEST(Silhouettes, ALayoutFitsOnlyClustersOfItsOwnOrder) {
   const TriangleMesh devil = load_mesh(model_path("cgal/mannequin-devil.off")).mesh;
   Surface view(devil);
   const SilhouetteExtractor rest(view.mesh(), view.topology(), view.face_normals(), {},
                                  &view.clusters());
   const Array<Index> rest_order = view.clusters().faces;
-  const std::uint64_t rest_order_id = view.clusters().order;
 
   Array<glm::vec3> bent = devil.positions;
   const BoundingBox box = bounding_box(devil);
   for (glm::vec3& p : bent)
     p.y += 0.3f * box.diagonal() * std::sin(6.f * (p.x - box.min.x) / box.diagonal());
-  Surface posing(devil);
-  posing.set_positions(Array<glm::vec3>(bent));  // its clusters are ordered on the bent pose
-  view.adopt_pose(posing.copy_pose({}));
-  ASSERT_NE(view.clusters().faces, rest_order) << "the test needs clusters of another order";
-  EXPECT_NE(view.clusters().order, rest_order_id);
-
-  SilhouetteExtractor adopted(view.mesh(), view.topology(), view.face_normals(), {},
-                              &view.clusters(), rest.layout());
-  EXPECT_NE(adopted.layout(), rest.layout());
-  const Array<Index>& to_mesh = *adopted.mesh_vertices();
   TriangleMesh posed = devil;
   posed.positions = bent;
   const auto pd = to_polydata(posed);
-  for (const Viewer& v : {Viewer::orthographic(glm::normalize(glm::vec3(0.3f, 0.2f, 1.f))),
-                          Viewer::perspective(0.5f * (box.min + box.max)
-                                              + box.diagonal() * glm::vec3(1.f, 0.5f, 1.5f))}) {
-    std::set<std::pair<Index, Index>> found;
-    for (const glm::uvec2& e : adopted.extract(v)) {
-      const Index a = to_mesh[e.x], b = to_mesh[e.y];
-      found.emplace(std::min(a, b), std::max(a, b));
-    }
+  const std::array<Viewer, 2> viewers = {
+      Viewer::orthographic(glm::normalize(glm::vec3(0.3f, 0.2f, 1.f))),
+      Viewer::perspective(0.5f * (box.min + box.max)
+                          + box.diagonal() * glm::vec3(1.f, 0.5f, 1.5f))};
+
+  Surface posing(devil);
+  posing.set_positions(Array<glm::vec3>(bent));  // its first clusters are made on this pose
+  view.adopt_pose(posing.copy_pose({}));
+  EXPECT_EQ(view.clusters().faces, rest_order);
+  SilhouetteExtractor adopted(view.mesh(), view.topology(), view.face_normals(), {},
+                              &view.clusters(), rest.layout());
+  EXPECT_EQ(adopted.layout(), rest.layout());
+  for (const Viewer& v : viewers) {
     const auto theirs = vtk_silhouette(pd, v);
     EXPECT_GT(theirs.size(), 100u);
-    EXPECT_EQ(found, theirs);
+    EXPECT_EQ(mesh_edges(adopted, v), theirs);
   }
-  // The posing surface's next pose keeps its clusters' order: its extractor takes the layout
-  // made for the first adopted pose.
-  Array<glm::vec3> bent_more = bent;
-  for (glm::vec3& p : bent_more)
-    p.z += 0.1f * box.diagonal() * std::cos(3.f * (p.y - box.min.y) / box.diagonal());
-  posing.set_positions(std::move(bent_more));
-  view.adopt_pose(posing.copy_pose({}));
-  SilhouetteExtractor again(view.mesh(), view.topology(), view.face_normals(), {}, &view.clusters(),
-                            adopted.layout());
-  EXPECT_EQ(again.layout(), adopted.layout());
+
+  // Clusters ordered on the bent pose itself are another order: the rest layout does not fit.
+  const Surface bent_surface(posed);
+  const TriangleMesh& bent_mesh = bent_surface.mesh();
+  const FaceClusters other =
+      build_face_clusters(bent_mesh, bent_surface.face_normals(), bent_surface.vertex_normals());
+  ASSERT_NE(other.faces, rest_order) << "the test needs clusters of another order";
+  EXPECT_NE(other.order, view.clusters().order);
+  SilhouetteExtractor foreign(bent_mesh, bent_surface.topology(), bent_surface.face_normals(), {},
+                              &other, rest.layout());
+  EXPECT_NE(foreign.layout(), rest.layout());
+  for (const Viewer& v : viewers)
+    EXPECT_EQ(mesh_edges(foreign, v), vtk_silhouette(pd, v));
+  // The same order made again is known by its fingerprint.
+  const FaceClusters again =
+      build_face_clusters(bent_mesh, bent_surface.face_normals(), bent_surface.vertex_normals());
+  EXPECT_EQ(again.order, other.order);
+  SilhouetteExtractor same(bent_mesh, bent_surface.topology(), bent_surface.face_normals(), {},
+                           &again, foreign.layout());
+  EXPECT_EQ(same.layout(), foreign.layout());
 }
 
 TEST(Silhouettes, BordersAndCreasesAreAdded) {

@@ -1,7 +1,6 @@
 #include "glint/mesh/face_clusters.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 
@@ -21,13 +20,33 @@ float normal_spread_tolerance(const glm::vec3& n0, const glm::vec3& n1, const gl
 
 namespace {
 
-Array<Index> face_order(const TriangleMesh& mesh) {
+Array<Index> face_order(const TriangleMesh& mesh, const Array<glm::vec3>& positions) {
   Array<glm::vec3> centroids(mesh.face_count());
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const glm::uvec3& t = mesh.triangles[f];
-    centroids[f] = (mesh.positions[t.x] + mesh.positions[t.y] + mesh.positions[t.z]) / 3.f;
+    centroids[f] = (positions[t.x] + positions[t.y] + positions[t.z]) / 3.f;
   }
   return detail::morton_order(centroids);
+}
+
+// A 64-bit fingerprint of the order and the corners it numbers (splitmix64's finaliser over
+// every number): equal for equal orders of equal meshes, different otherwise but with odds of
+// 2⁻⁶⁴.
+std::uint64_t fingerprint(const FaceClusters& fc, std::size_t vertex_count) {
+  const auto mix = [](std::uint64_t h, std::uint64_t x) {
+    std::uint64_t z = h ^ (x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2));
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  std::uint64_t h = mix(mix(0, fc.faces.size()), vertex_count);
+  for (std::size_t i = 0; i < fc.faces.size(); ++i) {
+    h = mix(h, fc.faces[i]);
+    h = mix(h, fc.vertices[fc.corners[i].x]);
+    h = mix(h, fc.vertices[fc.corners[i].y]);
+    h = mix(h, fc.vertices[fc.corners[i].z]);
+  }
+  return h == 0 ? 1 : h;  // 0 stands for the mesh's own order
 }
 
 // A cone around the normalised mean, widened a little so float rounding never makes it too tight.
@@ -131,12 +150,11 @@ void update_cluster_bounds(FaceClusters& fc, const TriangleMesh& mesh,
 }
 
 FaceClusters build_face_clusters(const TriangleMesh& mesh, const Array<glm::vec3>& face_normals,
-                                 const Array<glm::vec3>& vertex_normals) {
+                                 const Array<glm::vec3>& vertex_normals,
+                                 const Array<glm::vec3>* order_positions) {
   static_assert(kFacesPerCluster % kFacesPerGroup == 0, "groups must tile clusters");
-  static std::atomic<std::uint64_t> orders{0};
   FaceClusters fc;
-  fc.order = ++orders;
-  fc.faces = face_order(mesh);
+  fc.faces = face_order(mesh, order_positions ? *order_positions : mesh.positions);
   Array<Index> number(mesh.vertex_count(), kNoIndex);
   fc.corners.resize(fc.faces.size());
   for (std::size_t i = 0; i < fc.faces.size(); ++i) {
@@ -156,6 +174,7 @@ FaceClusters build_face_clusters(const TriangleMesh& mesh, const Array<glm::vec3
     cluster.last = static_cast<Index>(std::min(fc.faces.size(), first + kFacesPerCluster));
     fc.clusters.push_back(cluster);
   }
+  fc.order = fingerprint(fc, mesh.vertex_count());
   fc.groups.resize((fc.faces.size() + kFacesPerGroup - 1) / kFacesPerGroup);
   update_cluster_bounds(fc, mesh, face_normals, vertex_normals);
   return fc;

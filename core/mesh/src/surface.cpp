@@ -99,7 +99,11 @@ const CurvatureField& Surface::curvature_on_demand(const CurvatureOptions& optio
 
 const FaceClusters& Surface::clusters() const {
   std::lock_guard lock(mutex_);
-  if (!clusters_) clusters_ = build_face_clusters(mesh_, face_normals(), vertex_normals());
+  // Ordered on the rest pose: every surface of the mesh (a view's, a posing thread's, whatever
+  // pose it met first) orders it alike, and a pose adopted from another keeps the order.
+  if (!clusters_)
+    clusters_ = build_face_clusters(mesh_, face_normals(), vertex_normals(),
+                                    rest_positions_ ? &*rest_positions_ : nullptr);
   return *clusters_;
 }
 

@@ -59,10 +59,10 @@ struct FaceClusters {
   Array<Index> vertices;
   Array<glm::uvec3> corners;
   Array<glm::vec3> positions, vertex_normals;
-  // Which order of faces and vertices this is: a number of its own for every
-  // build_face_clusters(), kept by copies and by update_cluster_bounds(). Two surfaces of one
-  // mesh order it by their own first poses, and a surface that adopts another's pose takes its
-  // clusters: what was laid out in cluster numbers (silhouette edges) fits only the same order.
+  // Which order of faces and vertices this is: a fingerprint of `faces` and the corners they
+  // number, kept by copies and by update_cluster_bounds() (never 0). A surface that adopts
+  // another's pose takes its clusters, and what was laid out in cluster numbers (silhouette
+  // edges) fits only clusters of the same order.
   std::uint64_t order = 0;
 };
 
@@ -77,9 +77,12 @@ inline double direction_cull_margin(double spread_tolerance) {
   return 5.0 * (spread_tolerance + 2e-5) + 1e-6;
 }
 
-// Orders the faces (once per mesh) and computes the bounds for the current pose.
+// Orders the faces (once per mesh) and computes the bounds for the current pose. The order is
+// found on `order_positions` when given (a posed surface gives its rest pose, so that every
+// surface of one mesh orders it alike), else on the mesh's positions.
 FaceClusters build_face_clusters(const TriangleMesh& mesh, const Array<glm::vec3>& face_normals,
-                                 const Array<glm::vec3>& vertex_normals);
+                                 const Array<glm::vec3>& vertex_normals,
+                                 const Array<glm::vec3>* order_positions = nullptr);
 // Recomputes only the bounds, keeping the order (a new pose of the same mesh).
 void update_cluster_bounds(FaceClusters& clusters, const TriangleMesh& mesh,
                            const Array<glm::vec3>& face_normals,
