@@ -42,6 +42,7 @@ set(glint_ui_test_functions
   commandLineHelpErrorsAndScreenshot
   compareViewMeasuresCoverage
   compareHalfwayPaneHonoursTheRegion
+  comparingACharacterMeasuresTheFrameOnShow
   zoomAndReopenKeepTheModelInView
   savedFilesStayBelowTheDocument
   saveAfterTheTexturesFolderVanishedWritesEveryTexture

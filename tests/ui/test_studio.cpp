@@ -1337,6 +1337,60 @@ class StudioTest : public QObject {
     QVERIFY(f.window().compare_view()->last()->halfway_pixels > halfway);
   }
 
+  // The compare view measures the frame on show: on the leaping character after the leap
+  // (frame 20, the Sword at y = 4) the projected mask lies on the Sword where the pane draws it,
+  // not where the rest pose has it; until both panes have the frame, measuring waits.
+  void comparingACharacterMeasuresTheFrameOnShow() {
+    StudioFixture f;
+    QVERIFY(play_the_leap(f));
+    f.document().set_frame(20);
+    f.grab();
+    f.window().set_compare(true);
+    ui::CompareView* compare = f.window().compare_view();
+    QElapsedTimer clock;
+    clock.start();
+    do {
+      QApplication::processEvents(QEventLoop::AllEvents, 20);
+      compare->measure();
+    } while (!compare->last() && clock.elapsed() < 30000);
+    QVERIFY2(compare->last(), "the panes never showed the frame");
+    const Image& mask = compare->last()->projected;
+    const ui::StudioViewport& pane = *compare->projected();
+    QCOMPARE(mask.width, pane.width());
+    const Surface& s = f.document().surface();
+    const std::vector<std::uint32_t> steel = faces_named(f.document().model().scene, "Steel");
+    QVERIFY(s.mesh().positions[s.mesh().triangles[steel[0]].x].y > 2.99f);
+    QImage sword(mask.width, mask.height, QImage::Format_Grayscale8);
+    sword.fill(0);
+    {
+      QPainter painter(&sword);
+      painter.setPen(QPen(Qt::white, 2.0));  // a pixel's slack around the part's rim
+      painter.setBrush(Qt::white);
+      for (const std::uint32_t face : steel) {
+        if (s.face_normals()[face].z <= 0.f) continue;  // seen from +z
+        const glm::uvec3 tri = s.mesh().triangles[face];
+        QPolygonF polygon;
+        for (int k = 0; k < 3; ++k) {
+          const glm::vec2 p = pane.to_screen(s.mesh().positions[tri[k]]);
+          polygon << QPointF(p.x, p.y);
+        }
+        painter.drawPolygon(polygon);
+      }
+    }
+    std::size_t covered = 0, on_sword = 0;
+    for (int y = 0; y < mask.height; ++y)
+      for (int x = 0; x < mask.width; ++x) {
+        if (mask.pixel(x, y)[0] <= 127) continue;
+        ++covered;
+        on_sword += qGray(sword.pixel(x, y)) > 0;
+      }
+    QVERIFY2(covered > 30, qPrintable(QString("projected mask pixels: %1").arg(covered)));
+    QVERIFY2(
+        on_sword == covered,
+        qPrintable(
+            QString("%1 of %2 mask pixels off the Sword").arg(covered - on_sword).arg(covered)));
+  }
+
   // The compare view's halfway-vector pane honours the layer's region: with a region of the
   // faces left of the bear's middle, its highlight covers only the part of the whole-model
   // highlight that lies there (it lit the body outside a head region).

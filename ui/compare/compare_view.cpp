@@ -37,6 +37,11 @@ CompareView::CompareView(StudioDocument& document, BrushSettings& brush, vtkCame
     schedule();
   });
   connect(&document_, &StudioDocument::changed, this, &CompareView::schedule);
+  // A character's frame posed after the view stopped: measured once both panes have it.
+  for (StudioViewport* pane : {left_, right_})
+    connect(&pane->scene(), &SceneController::needs_render, this, [this] {
+      if (meter_.waiting()) debounce_.start();
+    });
   connect(&document_, &StudioDocument::texture_changed, this, &CompareView::schedule);
   connect(&document_, &StudioDocument::current_layer_changed, this, &CompareView::layer_changed);
   connect(&document_, &StudioDocument::model_replaced, this, &CompareView::layer_changed);
@@ -60,6 +65,12 @@ void CompareView::showEvent(QShowEvent* event) {
 }
 
 void CompareView::schedule() {
+  // The outlines drawn are the last measure's: gone as soon as the view changes, back once it
+  // has been measured again.
+  if (outlines_) {
+    left_->set_outline({});
+    right_->set_outline({});
+  }
   if (isVisible()) debounce_.start();
 }
 
@@ -74,8 +85,11 @@ void CompareView::set_outlines(bool on) {
 }
 
 void CompareView::measure() {
-  const int layer = document_.current_layer();
-  last_ = meter_.measure(layer, left_->camera(), left_->width(), left_->height());
+  // The frames the panes show now (an edit not drawn yet is drawn with these).
+  left_->scene().prepare_frame();
+  right_->scene().prepare_frame();
+  last_ = meter_.measure(left_->scene(), right_->scene(), left_->camera(), left_->width(),
+                         left_->height());
   if (!last_) {
     left_->set_outline({});
     right_->set_outline({});

@@ -53,37 +53,52 @@ QImage mask_outline(const Image& mask, const QColor& color) {
 }
 
 CoverageMeter::CoverageMeter(StudioDocument& document, QObject* parent)
-    : QObject(parent), document_(document) {}
-CoverageMeter::~CoverageMeter() {
-  scene_.reset();
-  window_.reset();
+    : QObject(parent), document_(document) {
+  // Another model: the renderer is made again for it at the next measure.
+  connect(&document_, &StudioDocument::model_replaced, this, [this] {
+    window_.reset();
+    renderer_.reset();
+  });
 }
 
-std::optional<MaskComparison> CoverageMeter::measure(int layer, vtkCamera* camera, int width,
-                                                     int height) {
-  if (!document_.has_model() || !document_.layer(layer) || width < 8 || height < 8)
+CoverageMeter::~CoverageMeter() {
+  window_.reset();
+  renderer_.reset();
+}
+
+std::optional<MaskComparison> CoverageMeter::measure(const SceneController& projected,
+                                                     const SceneController& halfway,
+                                                     vtkCamera* camera, int width, int height) {
+  waiting_ = false;
+  if (!document_.has_model() || width < 8 || height < 8) return std::nullopt;
+  // Both views on one complete frame of the pose the surface is in now.
+  const std::uint64_t pose = document_.surface().pose_id();
+  if (projected.stats().pending || halfway.stats().pending || projected.pose_shown() != pose
+      || halfway.pose_shown() != pose) {
+    waiting_ = true;
     return std::nullopt;
+  }
   try {
     if (!window_) {
       window_ = std::make_unique<OffscreenWindow>(width, height, "glint-studio");
-      scene_ = std::make_unique<SceneController>(document_);
-      window_->add_renderer(scene_->renderer().renderer());
+      renderer_ = std::make_unique<ToonRenderer>();
+      renderer_->set_mask_mode(true);
+      renderer_->set_surface(document_.surface(), document_.curvature());
+      window_->add_renderer(renderer_->renderer());
     }
   } catch (const std::exception&) {
     window_.reset();
+    renderer_.reset();
     return std::nullopt;
   }
   window_->window()->SetSize(width, height);
-  scene_->renderer().renderer()->SetActiveCamera(camera);
+  renderer_->renderer()->SetActiveCamera(camera);
+  renderer_->update_pose();  // the pose the views drew
+  renderer_->set_light(document_.shown().light);
   Image masks[2];
+  const SceneController* views[2] = {&projected, &halfway};
   for (int i = 0; i < 2; ++i) {
-    ViewFilter filter;
-    filter.only_layer = layer;
-    filter.method_override =
-        i == 0 ? HighlightMethod::ProjectedTexture : HighlightMethod::HalfwayVector;
-    filter.mask = true;
-    scene_->set_filter(filter);
-    scene_->prepare_frame();
+    renderer_->set_layers(views[i]->layers_shown());
     masks[i] = window_->render();
   }
   return compare_masks(std::move(masks[0]), std::move(masks[1]));

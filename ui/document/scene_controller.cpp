@@ -140,6 +140,8 @@ void SceneController::prepare_frame() {
   not_drawn_ = f.layers.not_drawn;
   renderer_->update_pose();  // nothing unless the frame's pose is new
   renderer_->set_layers(f.layers.layers);
+  layers_shown_ = f.layers.layers;
+  pose_shown_ = document_.surface().pose_id();
   if (!filter_.only_layer && keyed.animated() && !ahead_.isActive()) ahead_.start(0);
 }
 

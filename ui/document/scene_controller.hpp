@@ -57,6 +57,11 @@ class SceneController : public QObject {
   const SolvedLayer* solved_layer(int index) const;
   // How many layers the renderer could not draw (beyond kMaxRenderLayers).
   int layers_not_drawn() const { return not_drawn_; }
+  // What the last complete frame handed the renderer, and the surface's pose_id() then: another
+  // renderer given these layers on the surface in that pose draws the same highlights (the
+  // compare view's coverage masks).
+  const std::vector<RenderLayer>& layers_shown() const { return layers_shown_; }
+  std::uint64_t pose_shown() const { return pose_shown_; }
 
  Q_SIGNALS:
   void needs_render();
@@ -73,6 +78,8 @@ class SceneController : public QObject {
   ViewFilter filter_;
   HighlightDocument filtered_;  // what a filtered view draws: the document with one layer
   std::vector<SolvedLayer> solved_;
+  std::vector<RenderLayer> layers_shown_;
+  std::uint64_t pose_shown_ = 0;
   FrameStats stats_;
   int not_drawn_ = 0;
   std::string ramp_;
