@@ -29,23 +29,33 @@ Array<Index> face_order(const TriangleMesh& mesh, const Array<glm::vec3>& positi
   return detail::morton_order(centroids);
 }
 
-// A 64-bit fingerprint of the order and the corners it numbers (splitmix64's finaliser over
-// every number): equal for equal orders of equal meshes, different otherwise but with odds of
-// 2⁻⁶⁴.
+// A 64-bit fingerprint of the order and the faces it numbers: `faces`, `corners` and `vertices`
+// together give every face's corners in the mesh's numbering. Equal for equal orders of equal
+// meshes, different otherwise but with odds of about 2⁻⁶⁴. Four independent lanes read the
+// arrays in sequence (a few milliseconds at a million faces); splitmix64's finaliser joins them.
 std::uint64_t fingerprint(const FaceClusters& fc, std::size_t vertex_count) {
-  const auto mix = [](std::uint64_t h, std::uint64_t x) {
-    std::uint64_t z = h ^ (x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2));
+  const auto step = [](std::uint64_t h, std::uint64_t x) {
+    h = (h ^ x) * 0x9e3779b97f4a7c15ull;
+    return h ^ (h >> 29);
+  };
+  const auto finish = [](std::uint64_t z) {
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
     return z ^ (z >> 31);
   };
-  std::uint64_t h = mix(mix(0, fc.faces.size()), vertex_count);
+  std::uint64_t lane[4] = {fc.faces.size(), vertex_count, 0x243f6a8885a308d3ull,
+                           0x13198a2e03707344ull};
   for (std::size_t i = 0; i < fc.faces.size(); ++i) {
-    h = mix(h, fc.faces[i]);
-    h = mix(h, fc.vertices[fc.corners[i].x]);
-    h = mix(h, fc.vertices[fc.corners[i].y]);
-    h = mix(h, fc.vertices[fc.corners[i].z]);
+    lane[0] = step(lane[0], fc.faces[i]);
+    lane[1] = step(lane[1], fc.corners[i].x);
+    lane[2] = step(lane[2], fc.corners[i].y);
+    lane[3] = step(lane[3], fc.corners[i].z);
   }
+  for (std::size_t j = 0; j < fc.vertices.size(); ++j)
+    lane[j & 3] = step(lane[j & 3], fc.vertices[j]);
+  std::uint64_t h = 0;
+  for (const std::uint64_t l : lane)
+    h = finish(h ^ l);
   return h == 0 ? 1 : h;  // 0 stands for the mesh's own order
 }
 
