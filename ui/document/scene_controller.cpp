@@ -52,10 +52,8 @@ void SceneController::model_replaced() {
 }
 
 void SceneController::set_filter(const ViewFilter& filter) {
-  const bool mask_changed = filter.mask != filter_.mask;
   filter_ = filter;
   refresh_filtered();
-  if (mask_changed) renderer_->set_mask_mode(filter.mask);
   if (scene_) scene_->reset();
   Q_EMIT needs_render();
 }

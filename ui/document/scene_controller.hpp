@@ -23,7 +23,6 @@ class StudioDocument;
 struct ViewFilter {
   std::optional<int> only_layer;                   // one layer alone (the compare views)
   std::optional<HighlightMethod> method_override;  // draw it with this method
-  bool mask = false;                               // coverage mask instead of the shaded picture
 };
 
 struct FrameStats {
